@@ -211,6 +211,16 @@ TEST(VoidageModels, ParticleCentreIsConservative)
 TEST(VoidageModels, DividedVolumeIsConservativeWithWallsLargeParticlesAndRanks)
 {
     expectConservative("model dividedVolume; minVoidage 0.3;");
+    expectConservative
+    (
+        "model dividedVolume; minVoidage 0.3;"
+        "dividedVolumeCoeffs { pointSpread linear; }"
+    );
+    expectConservative
+    (
+        "model dividedVolume; minVoidage 0.3;"
+        "dividedVolumeCoeffs { pointSpread none; }"
+    );
 }
 
 TEST(VoidageModels, DiffusionSmoothingIsConservative)
@@ -257,7 +267,12 @@ TEST(VoidageModels, DividedVolumeSplitsLikeTheSphericalCap)
     List<point> x({at(4.0, 1.5), at(2.0 - 0.5*0.25, 2.5)});
     scalarList rr({r, r});
     const labelList cells = locate(x);
-    autoPtr<voidageModel> model = makeModel("model dividedVolume;");
+    // the sampling itself: linear spread's cubes are small (cell spread
+    // would smear the split over a cell)
+    autoPtr<voidageModel> model = makeModel
+    (
+        "model dividedVolume; dividedVolumeCoeffs { pointSpread linear; }"
+    );
     volScalarField alpha = makeAlpha();
     model->update(x, rr, cells, alpha);
 
@@ -327,6 +342,11 @@ TEST(VoidageModels, BadInputIsRefusedNamingTheEntry)
         message("model dividedVolume; smoothing { model gaussian; }").find("Unknown voidage smoothing"),
         std::string::npos
     );
+    EXPECT_NE
+    (
+        message("model dividedVolume; dividedVolumeCoeffs { pointSpread box; }").find("pointSpread"),
+        std::string::npos
+    );
     FatalError.dontThrowExceptions();
     FatalIOError.dontThrowExceptions();
 }
@@ -385,7 +405,7 @@ TEST(VoidageModels, ParticleCentreRefusesParticlesLargeAgainstTheCells)
 }
 
 
-TEST(VoidageModels, LinearSpreadIsAPartitionOfUnityAndContinuous)
+TEST(VoidageModels, PointSpreadIsAPartitionOfUnityAndContinuous)
 {
     // Points shared by cloud in cell: on these orthogonal meshes the shares
     // of every point sum to 1 (nothing is left over for the particle's own
@@ -393,11 +413,19 @@ TEST(VoidageModels, LinearSpreadIsAPartitionOfUnityAndContinuous)
     // 1e-4 h changes no cell's share by more than a small amount per step,
     // where whole points jump by 1/128 at once
     const particleSet s = testParticles();
+    for
+    (
+        const char* spec
+      : {
+            "model dividedVolume;",
+            "model dividedVolume; dividedVolumeCoeffs { pointSpread linear; }"
+        }
+    )
     {
-        autoPtr<voidageModel> model = makeModel("model dividedVolume;");
+        autoPtr<voidageModel> model = makeModel(spec);
         volScalarField alpha = makeAlpha();
         model->update(s.x, s.r, locate(s.x), alpha);
-        EXPECT_LT(model->maxUnplacedFraction(), 1e-12);
+        EXPECT_LT(model->maxUnplacedFraction(), 1e-12) << spec;
     }
 
     auto maxJump = [](const string& spec)
@@ -425,16 +453,90 @@ TEST(VoidageModels, LinearSpreadIsAPartitionOfUnityAndContinuous)
         }
         return jump;
     };
-    const scalar linear = maxJump("model dividedVolume;");
+    const scalar cell = maxJump("model dividedVolume;");
+    const scalar linear = maxJump
+    (
+        "model dividedVolume; dividedVolumeCoeffs { pointSpread linear; }"
+    );
     const scalar point = maxJump
     (
         "model dividedVolume; dividedVolumeCoeffs { pointSpread none; }"
     );
     if (Pstream::master())
     {
-        std::cout << "  largest change of a cell's share per 1e-4 h step: linear spread "
-            << linear << ", no spread " << point << std::endl;
+        std::cout << "  largest change of a cell's share per 1e-4 h step: cell spread "
+            << cell << ", linear spread " << linear << ", no spread " << point
+            << std::endl;
     }
+    // cell spread: a point's share moves by 1e-4 h / h per step, so a cell's
+    // share by at most about 1e-4 (1.5e-4 allows the product of two ramps)
+    EXPECT_LT(cell, 1.5e-4);
     EXPECT_LT(linear, 0.003);
     EXPECT_GE(point, 1.0/128 - 1e-12);
+}
+
+
+TEST(VoidageModels, CellSpreadKeepsTheSolidVolumesFirstMoment)
+{
+    // Continuity ties the fluid's momentum in a column to the first moment
+    // of the solid volume, sum_c V_s,c x_c (rho_f times its second time
+    // derivative enters the pressure drop), so that moment must follow the
+    // particles: cell spread (cloud in cell) keeps each particle's moment
+    // sum_k w_k x_c(k) = x_p to round-off on these uniform meshes, for any
+    // particle whose sphere and boxes stay half a cell from the walls; the
+    // small cubes of linear spread leave a staircase (flat while a cube is
+    // inside a cell), off by up to ~h/2 per point, ~0.1 h per particle
+    const boundBox bb = globalBounds();
+    const scalar r = 0.25*h;
+    Random rnd(4321);
+    List<point> x(30);
+    forAll(x, i)
+    {
+        const scalar margin = r + 0.5*h + 1e-3*h;
+        const vector f(rnd.sample01<scalar>(), rnd.sample01<scalar>(), 0.5);
+        x[i] = bb.min() + vector::uniform(margin)
+          + cmptMultiply(f, bb.span() - vector::uniform(2*margin));
+        x[i].z() = zMid();
+    }
+    const scalarList rr(x.size(), r);
+    const labelList cells = locate(x);
+    const volVectorField& C = testMesh::mesh().C();
+
+    auto largestMomentError = [&](const string& spec)
+    {
+        autoPtr<voidageModel> model = makeModel(spec);
+        volScalarField alpha = makeAlpha();
+        model->update(x, rr, cells, alpha);
+        const particleCellWeights& w = model->weights();
+        List<vector> moment(x.size(), Zero);
+        forAll(x, i)
+        {
+            for (label k = w.begin(i); k < w.end(i); ++k)
+            {
+                moment[i] += w.weight(k)*C[w.cell(k)];
+            }
+        }
+        Pstream::listCombineGather(moment, plusEqOp<vector>());
+        Pstream::listCombineScatter(moment);
+        scalar err = 0;
+        forAll(x, i)
+        {
+            // x and y: the slab's z is one cell (the moment is its centre)
+            err = max(err, mag(moment[i].x() - x[i].x()));
+            err = max(err, mag(moment[i].y() - x[i].y()));
+        }
+        return err;
+    };
+    const scalar cell = largestMomentError("model dividedVolume;");
+    const scalar linear = largestMomentError
+    (
+        "model dividedVolume; dividedVolumeCoeffs { pointSpread linear; }"
+    );
+    if (Pstream::master())
+    {
+        std::cout << "  largest error of a particle's first moment: cell spread "
+            << cell/h << " h, linear spread " << linear/h << " h" << std::endl;
+    }
+    EXPECT_LT(cell, 1e-12*h);
+    EXPECT_GT(linear, 1e-2*h);
 }

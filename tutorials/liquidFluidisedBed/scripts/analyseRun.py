@@ -14,7 +14,7 @@ Measured (time averages over the second half of the run):
   base voidage       exact particle volume in 5 mm < y < 45 mm over the last
                      quarter: the expanded zone at the distributor, at the
                      equilibrium voidage before the bed height has settled
-  bed height drift   change of the mean height, third to last quarter
+  bed height drift   trend of the height over the last 40 % of the run
   particle velocity  mean and standard deviation of v_x (radial) and v_y
                      (axial) over all particles and frames of the second half
   mixing             Lacey's index, tracer = the lower half at t = 0, 2 cm samples
@@ -95,21 +95,28 @@ def main():
     summ.value("band_voidage", float(np.mean(band)), "",
                note="exact particle volume in 0.2 H < y < 0.7 H")
     summ.value("bed_height_initial", bt.bed_height(ref.x[:, 1]), "m")
-    # has the bed settled?  the change of the mean height from the seventh to
-    # the last eighth of the run, relative; and the height of that last eighth
-    # (the bed's final height, for Richardson-Zaki)
+    # has the bed settled?  A fluidised bed's height fluctuates (bubbles,
+    # slugs: +-2-3 % at 0.15-0.2 m/s), so "settled" is a trend, not two
+    # means: the least-squares slope of H(t) over the last 40 % of the run,
+    # times that window, relative to its mean height (the change a steady
+    # rise would make across the window); settled when within 3 %, 2.5 times
+    # the scatter of that slope for +-1.5 % noise over 20 frames.  The final
+    # height is the window's mean (for Richardson-Zaki).
     Hall = np.array([bt.bed_height(f.x[:, 1]) for f in frames])
     tall = np.array([f.time for f in frames])
-    e7 = (tall >= t0 + 0.75*(t_end - t0)) & (tall < t0 + 0.875*(t_end - t0))
-    e8 = tall >= t0 + 0.875*(t_end - t0)
-    if np.any(e7) and np.any(e8):
-        Hf = float(Hall[e8].mean())
-        summ.value("bed_height_drift", float((Hf - Hall[e7].mean())/Hf), "",
-                   note="(mean H of the last eighth - mean H of the seventh eighth)/H: "
-                   "settled when within 1 %")
-        summ.value("bed_height_final", Hf, "m", note="mean H of the last eighth of the run")
+    win = tall >= t0 + 0.6*(t_end - t0)
+    if np.count_nonzero(win) >= 3:
+        Hf = float(Hall[win].mean())
+        span = float(tall[win].max() - tall[win].min())
+        slope = float(np.polyfit(tall[win], Hall[win], 1)[0])
+        summ.value("bed_height_drift", slope*span/Hf, "",
+                   note="least-squares slope of H(t) over the last 40 % of the run x its "
+                   "length / mean H: settled when within 3 %")
+        summ.value("bed_height_final", Hf, "m", note="mean H over the last 40 % of the run")
+        summ.value("bed_height_final_std", float(Hall[win].std()), "m",
+                   note="std of H over the last 40 % of the run (the bed's own fluctuation)")
         summ.value("bed_voidage_final", float(1 - len(last)*s.vp/(s.area*Hf)), "",
-                   note="1 - N V/(A H) with the last eighth's height")
+                   note="1 - N V/(A H) with the mean height of the last 40 %")
     summ.info(bed_height_series={"time": tall.tolist(), "H": Hall.tolist()})
     # the expanded zone at the base: after a step up of the inlet velocity
     # the new equilibrium voidage forms at the distributor and spreads upwards

@@ -14,9 +14,9 @@ Figure 1: bed pressure drop against U for both models.  U_mf from the curve:
   drop between the last point below 95 % of the plateau and the next one.
 Figure 2: log(voidage) against log(U) for the points above 1.2 U_mf whose bed
   stays below 0.9 m (a bed at the outlet has no measurable height) and has
-  settled (mean height of the last eighth of the run within 1 % of the
-  seventh eighth's: analyseRun.py's bed_height_drift), voidage from the
-  last eighth's height (bed_voidage_final); least
+  settled (the trend of its height over the last 40 % of the run, slope x
+  window / H, within 3 %: analyseRun.py's bed_height_drift), voidage from
+  that window's mean height (bed_voidage_final); least
   squares ln U = ln u_i + n ln eps gives the Richardson-Zaki n.  The bed
   voidage is 1 - N V/(A H) with H = y95/0.95 (ccdmPost.bed).  Second fit
   (squares): the voidage of the expanded zone at the base (5-45 mm, last
@@ -43,7 +43,7 @@ from ccdmPost import physics
 from ccdmPost.summary import Summary
 
 PAPER = {"gas": {"U_mf": 0.13, "n": 2.27}, "liquid": {"U_mf": 0.15, "n": 2.22}}
-DRIFT_MAX = 0.01
+DRIFT_MAX = 0.03
 COLOURS = {"gas": "C3", "liquid": "C0", "gasA": "C1", "liquidA": "C9"}
 
 
@@ -118,12 +118,12 @@ def main():
         dps = np.array([x.get("pressure_drop_std", np.nan) for x in q], dtype=float)
         H = np.array([x["bed_height"] for x in q])
         H0 = np.array([x["bed_height_initial"] for x in q])
-        # the final height (last eighth) where there is one, for Richardson-Zaki
+        # the final height (last 40 %) where there is one, for Richardson-Zaki
         eps = np.array([x.get("bed_voidage_final", x["bed_voidage"]) for x in q])
         eps0 = float(np.mean([x["bed_voidage_initial"] for x in q]))
         umf, plateau, fixed, fit = umf_from_curve(U, dp, H, H0, s.plateau)
-        # settled: the mean height moved less than 1 % from the seventh to the
-        # last eighth of the run (a bed still expanding has no R-Z voidage)
+        # settled: the height's trend over the last 40 % of the run is within
+        # 3 % (a bed still expanding has no R-Z voidage)
         drift = np.array([x.get("bed_height_drift", np.nan) for x in q], dtype=float)
         settled = np.abs(np.nan_to_num(drift, nan=1.0)) < DRIFT_MAX
         use = (U > 1.2*umf) & (H < 0.9) & settled if np.isfinite(umf) else np.zeros_like(U, bool)
@@ -172,7 +172,7 @@ def main():
             summ.value("bed_voidage_settled_%s_U%g" % (model, Ui), float(e), "",
                        reference=float((Ui/ui_model)**(1/n_model)),
                        source="the drag law's own equilibrium voidage at this U",
-                       note="settled bed, 1 - N V/(A H), H of the last eighth")
+                       note="settled bed, 1 - N V/(A H), H the mean of the last 40 % of the run")
         for Ui, e in zip(U[useb], epsb[useb]):
             summ.value("base_voidage_%s_U%g" % (model, Ui), float(e), "",
                        reference=float((Ui/ui_model)**(1/n_model)),
@@ -294,8 +294,8 @@ def figures(out, res, snap, Usnap, n_model, ui_model):
         ax.set_title("%s CCDM" % model, fontsize=9)
         ax.legend(fontsize=6.5, ncol=2)
     axes[0][0].set_ylabel("bed height y95/0.95 [m]")
-    fig.suptitle("Fig. 7: bed height against time (Richardson-Zaki: the last eighth of a run, "
-                 "if it moved < 1 % since the seventh)", fontsize=9)
+    fig.suptitle("Fig. 7: bed height against time (Richardson-Zaki: the mean of the last 40 % of a run, "
+                 "if its trend there is < 3 %)", fontsize=9)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig7_bedHeight.png"), dpi=110)
     plt.close(fig)

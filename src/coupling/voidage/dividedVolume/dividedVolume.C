@@ -26,13 +26,39 @@ Foam::voidageModels::dividedVolume::dividedVolume
 :
     voidageModel(dict, mesh),
     unitPoints_(),
-    linearSpread_(true),
+    spread_(pointSpread::cell),
     halfWidthOverRadius_(0)
 {
     const dictionary& coeffs = dict.optionalSubDict("dividedVolumeCoeffs");
-    const label radialLayers = coeffs.lookupOrDefault<label>("radialLayers", 4);
+
+    const word spread(coeffs.lookupOrDefault<word>("pointSpread", "cell"));
+    if (spread == "cell")
+    {
+        spread_ = pointSpread::cell;
+    }
+    else if (spread == "linear")
+    {
+        spread_ = pointSpread::linear;
+    }
+    else if (spread == "none")
+    {
+        spread_ = pointSpread::none;
+    }
+    else
+    {
+        FatalIOErrorInFunction(coeffs)
+            << "Entry " << coeffs.name().name() << ".pointSpread = " << spread
+            << ": must be cell, linear or none" << exit(FatalIOError);
+    }
+
+    // Cell-sized boxes smear each point over a cell, so 32 points resolve
+    // the sphere as well as 128 small cubes do (the first moment is exact
+    // for any number); without them the points are the only resolution
+    const bool cellSpread = (spread_ == pointSpread::cell);
+    const label radialLayers =
+        coeffs.lookupOrDefault<label>("radialLayers", cellSpread ? 2 : 4);
     const label pointsPerLayer =
-        coeffs.lookupOrDefault<label>("pointsPerLayer", 32);
+        coeffs.lookupOrDefault<label>("pointsPerLayer", cellSpread ? 16 : 32);
 
     if (radialLayers < 1)
     {
@@ -49,14 +75,6 @@ Foam::voidageModels::dividedVolume::dividedVolume
 
     unitPoints_ = samplePoints(radialLayers, pointsPerLayer);
 
-    const word spread(coeffs.lookupOrDefault<word>("pointSpread", "linear"));
-    if (spread != "linear" && spread != "none")
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Entry " << coeffs.name().name() << ".pointSpread = " << spread
-            << ": must be linear or none" << exit(FatalIOError);
-    }
-    linearSpread_ = (spread == "linear");
     halfWidthOverRadius_ =
         0.5*std::cbrt(4.0/3.0*constant::mathematical::pi/unitPoints_.size());
 }
@@ -97,6 +115,19 @@ Foam::List<Foam::vector> Foam::voidageModels::dividedVolume::samplePoints
             }
         }
     }
+
+    // Centre the set: the lattice's own mean (~1e-5 r) would shift every
+    // particle's volume off its centre
+    vector mean(Zero);
+    for (const vector& p : pts)
+    {
+        mean += p;
+    }
+    mean /= pts.size();
+    for (vector& p : pts)
+    {
+        p -= mean;
+    }
     return pts;
 }
 
@@ -125,7 +156,8 @@ void Foam::voidageModels::dividedVolume::calcWeights
     DynamicList<label> candidates;
 
     // The shares of the point q over the given cells
-    auto shareOver = [&](const point& q, const label base, const scalar hw)
+    // hw: the point's box half-widths (x, y, z)
+    auto shareOver = [&](const point& q, const label base, const auto& hw)
     {
         scalar placed = 0;
         scalar s = locator_.linearShare(base, q, hw);
@@ -153,11 +185,26 @@ void Foam::voidageModels::dividedVolume::calcWeights
         const point& x = positions[i];
         const scalar r = radii[i];
         const label c = cellOfParticle[i];
-        const scalar hw = linearSpread_ ? halfWidthOverRadius_*r : 0;
+        const bool spreads = (spread_ != pointSpread::none);
+        const bool cellSpread = (spread_ == pointSpread::cell);
+        const scalar hwLinear =
+            spread_ == pointSpread::linear ? halfWidthOverRadius_*r : 0;
+
+        // How far a point's box reaches: for cell spread, the boxes of the
+        // cells near the particle (at most twice its own cell's, since a
+        // neighbour's box is limited by this cell's size)
+        scalar hwReach = hwLinear;
+        if (cellSpread)
+        {
+            hwReach =
+                c >= 0
+              ? 2*cmptMax(locator_.cellSpreadHalfWidths(c))
+              : 0.5*cmptMax(gb.span());
+        }
 
         // Wholly inside its cell (walls do not count: the parts beyond them
         // stay with the cell)
-        if (c >= 0 && locator_.coupledInsideDistance(c, x) >= r + hw)
+        if (c >= 0 && locator_.coupledInsideDistance(c, x) >= r + hwReach)
         {
             weights.add(c, 1);
             localAssigned[i] = 1;
@@ -165,7 +212,7 @@ void Foam::voidageModels::dividedVolume::calcWeights
         }
 
         // A sphere that does not reach this rank's cells
-        const vector reach(vector::uniform(r + hw));
+        const vector reach(vector::uniform(r + hwReach));
         const boundBox sphereBox(x - reach, x + reach);
         if (c < 0 && !bb.overlaps(sphereBox))
         {
@@ -175,7 +222,7 @@ void Foam::voidageModels::dividedVolume::calcWeights
         // This rank's cells at a processor boundary the sphere may reach:
         // they share the points that lie just beyond it
         candidates.clear();
-        if (linearSpread_ && Pstream::parRun())
+        if (spreads && Pstream::parRun())
         {
             locator_.processorCandidates(sphereBox, candidates);
         }
@@ -195,10 +242,15 @@ void Foam::voidageModels::dividedVolume::calcWeights
             if (cq >= 0)
             {
                 start = cq;
-                if
+                if (cellSpread)
+                {
+                    placed +=
+                        shareOver(q, cq, locator_.cellSpreadHalfWidths(cq));
+                }
+                else if
                 (
-                    !linearSpread_
-                 || locator_.coupledInsideDistance(cq, q) >= hw
+                    !spreads
+                 || locator_.coupledInsideDistance(cq, q) >= hwLinear
                 )
                 {
                     weights.add(cq, w);
@@ -206,15 +258,23 @@ void Foam::voidageModels::dividedVolume::calcWeights
                 }
                 else
                 {
-                    placed += shareOver(q, cq, hw);
+                    placed += shareOver(q, cq, hwLinear);
                 }
             }
             else
             {
-                // In another rank's cell: this rank's cells within hw of it
+                // In another rank's cell: this rank's cells within a box of it
                 for (const label celli : candidates)
                 {
-                    const scalar s = locator_.linearShare(celli, q, hw);
+                    // another rank holds the point: its box is taken from
+                    // the candidate cell (the same on a uniform mesh)
+                    const scalar s =
+                        cellSpread
+                      ? locator_.linearShare
+                        (
+                            celli, q, locator_.cellSpreadHalfWidths(celli)
+                        )
+                      : locator_.linearShare(celli, q, hwLinear);
                     if (s > 0)
                     {
                         weights.add(celli, w*s);
@@ -236,7 +296,11 @@ Foam::string Foam::voidageModels::dividedVolume::description() const
     return
         voidageModel::description() + ", "
       + Foam::name(unitPoints_.size()) + " sample points per particle"
-      + (linearSpread_ ? " (linear spread)" : " (no spread)");
+      + (
+            spread_ == pointSpread::linear ? " (linear spread)"
+          : spread_ == pointSpread::cell ? " (cell spread, cloud in cell)"
+          : " (no spread)"
+        );
 }
 
 

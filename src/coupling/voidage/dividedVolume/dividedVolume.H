@@ -16,15 +16,28 @@ Description
     A sphere wholly inside its cell (distance to every face plane >= r) is
     given to that cell without sampling.
 
-    pointSpread linear (the default): each point stands for a small cube of
+    pointSpread linear: each point stands for a small cube of
     its volume (side s = (V/n)^(1/3)) and is shared between the cells that
-    cube overlaps (meshCellLocator::linearShare, cloud in cell), so the
-    voidage is a continuous function of the particle positions: a point
-    crossing a face moves its volume over a travel of s, not at once. This
-    matters in a liquid bed: the fluid is incompressible, every jump of a
-    cell's voidage is a jump of d(alpha)/dt in continuity, i.e. a pressure
-    spike that grows as 1/deltaT (with pointSpread none, V/128 jumps gave
-    +-2 kPa step-to-step noise in a 4 cm column at deltaT = 0.5 ms).
+    cube overlaps (meshCellLocator::linearShare), so the voidage is a
+    continuous function of the particle positions: a point crossing a face
+    moves its volume over a travel of s, not at once. This matters in a
+    liquid bed: the fluid is incompressible, every jump of a cell's voidage
+    is a jump of d(alpha)/dt in continuity, i.e. a pressure spike that grows
+    as 1/deltaT (with pointSpread none, V/128 jumps gave +-2 kPa
+    step-to-step noise in a 4 cm column at deltaT = 0.5 ms).
+
+    pointSpread cell (the default): each point is shared over a box the size of the cell
+    that holds it (meshCellLocator::cellSpreadHalfWidths): cloud in cell.
+    With linear the solid volume's first moment sum_c V_s,c x_c is still a
+    staircase in the particle positions (flat while a point's small cube is
+    inside a cell, a ramp over s at a face). The fluid's momentum in a
+    column is tied to that moment by continuity (rho_f d2/dt2 of it), so a
+    staircase is pressure-drop noise that grows as the fluid step shrinks
+    (doc/solver.md section 11). With cell-sized boxes the moment is linear
+    in the positions on a uniform orthogonal mesh, and that noise is gone;
+    the price is about one cell of spatial spreading, no more than the usual
+    smoothing, and more cells per point to share with.
+
     pointSpread none: each point goes wholly to the cell holding it.
 
     Conservative: the shares no rank takes (a point beyond a wall with no
@@ -41,8 +54,9 @@ Usage
         minVoidage 0.3;
         dividedVolumeCoeffs                     // optional
         {
-            radialLayers 4; pointsPerLayer 32;  // 128 sample points
-            pointSpread  linear;                // linear | none
+            pointSpread  cell;                  // cell | linear | none
+            radialLayers 2; pointsPerLayer 16;  // 32 sample points (cell);
+                                                // 4 x 32 = 128 otherwise
         }
     }
     \endverbatim
@@ -73,8 +87,9 @@ class dividedVolume
         //- Sample points in the unit sphere, each for an equal volume
         List<vector> unitPoints_;
 
-        //- Share each point over the cells its small cube overlaps
-        bool linearSpread_;
+        //- How a sample point is shared between cells
+        enum class pointSpread { none, linear, cell };
+        pointSpread spread_;
 
         //- Half the side of a point's cube over the particle radius
         scalar halfWidthOverRadius_;

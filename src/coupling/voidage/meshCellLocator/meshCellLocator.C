@@ -14,6 +14,7 @@ Foam::meshCellLocator::meshCellLocator(const fvMesh& mesh)
     pointNeighbours_(mesh.nCells()),
     foreignFace_(mesh.nFaces()),
     uncoupledFace_(mesh.nFaces()),
+    spreadHalfWidth_(mesh.nCells()),
     bounds_(mesh.points(), false),
     globalBounds_(mesh.points(), true),
     processorCells_(),
@@ -106,6 +107,25 @@ Foam::meshCellLocator::meshCellLocator(const fvMesh& mesh)
         }
     }
 
+    // Cell-sized spreading boxes, limited by the neighbours' sizes
+    {
+        List<vector> halfExtent(mesh.nCells());
+        forAll(cellPoints, celli)
+        {
+            halfExtent[celli] =
+                0.5*boundBox(mesh.points(), cellPoints[celli], false).span();
+        }
+        forAll(halfExtent, celli)
+        {
+            vector hw(halfExtent[celli]);
+            for (const label cellj : pointNeighbours_[celli])
+            {
+                hw = min(hw, halfExtent[cellj]);
+            }
+            spreadHalfWidth_[celli] = hw;
+        }
+    }
+
     processorCells_ = set.sortedToc();
     processorCellBounds_.setSize(processorCells_.size());
     forAll(processorCells_, i)
@@ -184,11 +204,12 @@ Foam::scalar Foam::meshCellLocator::coupledInsideDistance
 }
 
 
-Foam::scalar Foam::meshCellLocator::linearShare
+template<class PlaneHalfWidth>
+Foam::scalar Foam::meshCellLocator::boxShare
 (
     const label celli,
     const point& p,
-    const scalar hw
+    const PlaneHalfWidth& halfWidthAcross
 ) const
 {
     scalar share = 1;
@@ -199,17 +220,50 @@ Foam::scalar Foam::meshCellLocator::linearShare
         {
             continue;
         }
-        const scalar d = planeOffset_[k] - (planeNormal_[k] & p);
-        if (d <= -hw)
+        const vector& n = planeNormal_[k];
+        const scalar h = halfWidthAcross(n);
+        const scalar d = planeOffset_[k] - (n & p);
+        if (d <= -h)
         {
             return 0;
         }
-        if (d < hw)
+        if (d < h)
         {
-            share *= (d + hw)/(2*hw);
+            share *= (d + h)/(2*h);
         }
     }
     return share;
+}
+
+
+Foam::scalar Foam::meshCellLocator::linearShare
+(
+    const label celli,
+    const point& p,
+    const scalar hw
+) const
+{
+    return boxShare(celli, p, [hw](const vector&) { return hw; });
+}
+
+
+Foam::scalar Foam::meshCellLocator::linearShare
+(
+    const label celli,
+    const point& p,
+    const vector& hw
+) const
+{
+    // the box's support across the plane
+    return boxShare
+    (
+        celli,
+        p,
+        [&hw](const vector& n)
+        {
+            return mag(n.x())*hw.x() + mag(n.y())*hw.y() + mag(n.z())*hw.z();
+        }
+    );
 }
 
 

@@ -60,6 +60,12 @@ class meshCellLocator
         scalarList planeOffset_;
         List<unsigned char> planeFlags_;
 
+        //- Half the extent (bounding box) of each cell, componentwise the
+        //  smallest over the cell and its point neighbours: the widest box
+        //  centred in the cell that overlaps only the cell and its point
+        //  neighbours (cellSpreadHalfWidths)
+        List<vector> spreadHalfWidth_;
+
         //- Bounds of this rank's cells
         boundBox bounds_;
 
@@ -69,6 +75,19 @@ class meshCellLocator
         //- Cells with a point on a processor patch, and their bounds
         labelList processorCells_;
         List<boundBox> processorCellBounds_;
+
+
+    // Private Member Functions
+
+        //- Share of a box centred at p that celli takes, the box's half
+        //  width across each face plane given by halfWidthAcross(normal)
+        template<class PlaneHalfWidth>
+        scalar boxShare
+        (
+            const label celli,
+            const point& p,
+            const PlaneHalfWidth& halfWidthAcross
+        ) const;
 
 
 public:
@@ -137,6 +156,26 @@ public:
             const point& p,
             const scalar hw
         ) const;
+
+        //- As above for a box of half-widths hw (x, y, z): the half-width
+        //  across face f is the box's support sum_d |n_d| hw_d
+        scalar linearShare
+        (
+            const label celli,
+            const point& p,
+            const vector& hw
+        ) const;
+
+        //- Half-widths of a cell-sized box for a point in celli: half the
+        //  cell's extent per direction, at most half a point neighbour's,
+        //  so the box reaches no further than the neighbours. On a uniform
+        //  orthogonal mesh, spreading each point over this box is cloud in
+        //  cell: the shares are linear in p, and so is the first moment
+        //  sum_c share_c x_c = p (away from uncoupled boundaries).
+        const vector& cellSpreadHalfWidths(const label celli) const
+        {
+            return spreadHalfWidth_[celli];
+        }
 
         //- Cell holding p, searched from startCell (may be -1); -1 when p is
         //  not in this rank's mesh. With useOctree false only the start cell
