@@ -176,8 +176,15 @@ if sw:
             if k.startswith("base_voidage_%s_U" % model):
                 addq(sw, k, "base-zone voidage, %s CCDM, U = %s m/s" % (model, k.split("_U")[-1]),
                      refis="the drag law's equilibrium", sim=simt, wall=wallt, cmd=c)
+    def run04(model):
+        """The 0.4 m/s run of a model (its folder may be named U0.4 or U0.40)."""
+        for name in ("U0.4", "U0.40"):
+            r, _ = load("liquidFluidisedBed/%s/%s_%s/summary.json" % (runs[mode], model, name))
+            if r:
+                return r
+        return None
     for model in ("gas", "liquid"):
-        fb, _ = load("liquidFluidisedBed/%s/%s_U0.4/summary.json" % (runs[mode], model))
+        fb = run04(model)
         if not fb:
             continue
         sim, wall = val(fb, "simulated_time"), val(fb, "wall_time")
@@ -193,8 +200,7 @@ if sw:
                  paper="gas wider" if k in ("vx_std", "vy_std") else
                  "liquid mixes less" if k == "lacey_index_final" else None,
                  refis=refis, ref="entry" if refis else None, sim=sim, wall=wall, cmd=cc)
-    fg, _ = load("liquidFluidisedBed/%s/gas_U0.4/summary.json" % runs[mode])
-    fl, _ = load("liquidFluidisedBed/%s/liquid_U0.4/summary.json" % runs[mode])
+    fg, fl = run04("gas"), run04("liquid")
     if fg and fl:
         for k, lab in (("vx_std", "std v_x gas / liquid"), ("vy_std", "std v_y gas / liquid"),
                        ("lacey_index_final", "Lacey M(t_end) gas / liquid")):

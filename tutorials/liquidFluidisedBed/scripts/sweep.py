@@ -69,6 +69,16 @@ def load(runs):
     return out
 
 
+def slope_stderr(x, y):
+    """Standard error of the least-squares slope of y against x (nan below 3 points)."""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    if len(x) < 3:
+        return float("nan")
+    b, a = np.polyfit(x, y, 1)
+    r = y - (a + b*x)
+    return float(np.sqrt(r @ r/(len(x) - 2)/np.sum((x - x.mean())**2)))
+
+
 def umf_from_curve(U, dp, H, H0, plateau_ref):
     fixed = (H < 1.005*H0) & (dp < 0.9*plateau_ref)
     fluid = ~fixed & (np.abs(dp/plateau_ref - 1) < 0.10)
@@ -130,8 +140,9 @@ def main():
         if np.sum(use) >= 2:
             n, lnui = np.polyfit(np.log(eps[use]), np.log(U[use]), 1)
             ui = float(np.exp(lnui))
+            nse = slope_stderr(np.log(eps[use]), np.log(U[use]))
         else:
-            n, ui = float("nan"), float("nan")
+            n, ui, nse = float("nan"), float("nan"), float("nan")
         # the same fit with the voidage of the expanded zone at the base
         # (analyseRun.py base_voidage), which reaches equilibrium long before
         # the height does; any run above 1.2 U_mf whose zone has left the packing
@@ -143,8 +154,9 @@ def main():
         if np.sum(useb) >= 2:
             nb, lnuib = np.polyfit(np.log(epsb[useb]), np.log(U[useb]), 1)
             uib = float(np.exp(lnuib))
+            nbse = slope_stderr(np.log(epsb[useb]), np.log(U[useb]))
         else:
-            nb, uib = float("nan"), float("nan")
+            nb, uib, nbse = float("nan"), float("nan"), float("nan")
         res[model] = dict(U=U, dp=dp, dps=dps, H=H, eps=eps, umf=umf, plateau=plateau,
                           fixed=fixed, fit=fit, use=use, n=n, ui=ui, q=q, eps0=eps0,
                           epsb=epsb, useb=useb, nb=nb, uib=uib, drift=drift)
@@ -157,15 +169,17 @@ def main():
                    source="buoyant bed weight per area")
         summ.value("n_" + model, float(n), "", reference=PAPER[base(model)]["n"],
                    source="the paper (%s CCDM)" % model,
-                   note="%d points, U %s m/s; theory 2.39, the drag law's own %.2f"
-                   % (int(np.sum(use)), U[use].tolist(), n_model))
+                   note="%d points, U %s m/s, standard error of the fit %.3f; theory 2.39, "
+                   "the drag law's own %.2f" % (int(np.sum(use)), U[use].tolist(), nse, n_model))
+        summ.value("n_stderr_" + model, nse, "",
+                   note="standard error of the fitted n (nan with 2 points or fewer)")
         summ.value("u_i_" + model, ui, "m/s", reference=ui_model,
                    source="the drag law's own R-Z intercept")
         summ.value("n_base_" + model, float(nb), "", reference=PAPER[base(model)]["n"],
                    source="the paper (%s CCDM)" % model,
                    note="%d points, U %s m/s, voidage of the expanded zone at the base "
-                   "(5-45 mm); theory 2.39, the drag law's own %.2f"
-                   % (int(np.sum(useb)), U[useb].tolist(), n_model))
+                   "(5-45 mm), standard error %.3f; theory 2.39, the drag law's own %.2f"
+                   % (int(np.sum(useb)), U[useb].tolist(), nbse, n_model))
         summ.value("u_i_base_" + model, uib, "m/s", reference=ui_model,
                    source="the drag law's own R-Z intercept")
         for Ui, e in zip(U[use], eps[use]):
