@@ -190,17 +190,11 @@ void Foam::voidageModels::dividedVolume::calcWeights
         const scalar hwLinear =
             spread_ == pointSpread::linear ? halfWidthOverRadius_*r : 0;
 
-        // How far a point's box reaches: for cell spread, the boxes of the
-        // cells near the particle (at most twice its own cell's, since a
-        // neighbour's box is limited by this cell's size)
-        scalar hwReach = hwLinear;
-        if (cellSpread)
-        {
-            hwReach =
-                c >= 0
-              ? 2*cmptMax(locator_.cellSpreadHalfWidths(c))
-              : 0.5*cmptMax(gb.span());
-        }
+        // How far a point's box reaches beyond the sphere: for cell spread
+        // the largest cell box of the mesh (a point may lie in a cell other
+        // than the particle's, on another rank too)
+        const scalar hwReach =
+            cellSpread ? locator_.largestSpreadHalfWidth() : hwLinear;
 
         // Wholly inside its cell (walls do not count: the parts beyond them
         // stay with the cell)

@@ -15,6 +15,7 @@ Foam::meshCellLocator::meshCellLocator(const fvMesh& mesh)
     foreignFace_(mesh.nFaces()),
     uncoupledFace_(mesh.nFaces()),
     spreadHalfWidth_(mesh.nCells()),
+    largestSpreadHalfWidth_(0),
     bounds_(mesh.points(), false),
     globalBounds_(mesh.points(), true),
     processorCells_(),
@@ -123,7 +124,9 @@ Foam::meshCellLocator::meshCellLocator(const fvMesh& mesh)
                 hw = min(hw, halfExtent[cellj]);
             }
             spreadHalfWidth_[celli] = hw;
+            largestSpreadHalfWidth_ = max(largestSpreadHalfWidth_, cmptMax(hw));
         }
+        reduce(largestSpreadHalfWidth_, maxOp<scalar>());
     }
 
     processorCells_ = set.sortedToc();

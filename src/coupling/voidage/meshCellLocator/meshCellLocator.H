@@ -66,6 +66,10 @@ class meshCellLocator
         //  neighbours (cellSpreadHalfWidths)
         List<vector> spreadHalfWidth_;
 
+        //- The largest component of spreadHalfWidth_ over all ranks: how
+        //  far any point's cell-sized box reaches
+        scalar largestSpreadHalfWidth_;
+
         //- Bounds of this rank's cells
         boundBox bounds_;
 
@@ -175,6 +179,12 @@ public:
         const vector& cellSpreadHalfWidths(const label celli) const
         {
             return spreadHalfWidth_[celli];
+        }
+
+        //- The largest half-width of any cell's box, over all ranks
+        scalar largestSpreadHalfWidth() const
+        {
+            return largestSpreadHalfWidth_;
         }
 
         //- Cell holding p, searched from startCell (may be -1); -1 when p is
