@@ -47,6 +47,9 @@ Usage
 #include "dem/World.hpp"
 #include "particleFluidCoupling.H"
 #include "sceneAdvisor.H"
+#include "exactRestart.H"
+#include "timeFolderCheck.H"
+#include "stopRequest.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -59,9 +62,24 @@ int main(int argc, char *argv[])
         " to round-off."
     );
 
+    argList::addBoolOption
+    (
+        timeFolderCheck::fallBackOption,
+        "If the start time is incomplete (a run killed while writing it),"
+        " start from the last complete time before it"
+    );
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
     #include "createTime.H"
+
+    // A restart's start time must be complete (restart/timeFolderCheck.H)
+    const timeFolderCheck timeFolders(runTime, wordList({"U", "p_rgh"}));
+    timeFolders.checkStart
+    (
+        runTime,
+        args.found(timeFolderCheck::fallBackOption),
+        timeFolderCheck::insertionAllowedAtRestart(runTime)
+    );
     #include "createMesh.H"
     #include "createControl.H"
     #include "createFields.H"
@@ -69,6 +87,9 @@ int main(int argc, char *argv[])
 
     coupling.checkScene(U);
     #include "adviseScene.H"
+
+    // SIGTERM, SIGINT, SIGUSR1: write this time and stop (restart/stopRequest.H)
+    const stopRequest stopSignals;
 
     Info<< "\nStarting time loop\n" << endl;
 
@@ -110,13 +131,33 @@ int main(int argc, char *argv[])
 
         p = p_rgh + (g & mesh.C());
 
-        if (runTime.writeTime())
+        // A write time is complete or marked as not (timeFolderCheck); a
+        // stop waits for the end of the coupling interval, where a written
+        // time restarts exactly
+        const bool stopNow =
+            coupling.atIntervalEnd() && stopSignals.requested();
+        const bool writing = runTime.writeTime() || stopNow;
+        if (writing)
         {
+            timeFolders.beginWrite();
             cloud.write();
         }
         coupling.log(CoNum);
 
-        runTime.write();
+        const bool written = stopNow ? runTime.writeAndEnd() : runTime.write();
+        if (writing)
+        {
+            if (!returnReduce(written, andOp<bool>()))
+            {
+                FatalErrorInFunction
+                    << "Writing time " << runTime.timeName() << " failed "
+                    << "(disk full or not writable?); the last complete time "
+                    << "is " << timeFolders.lastCompleteBefore(runTime.value())
+                    << exit(FatalError);
+            }
+            exactFields.writeCopies();
+            timeFolders.endWrite();
+        }
 
         runTime.printExecutionTime(Info);
     }

@@ -141,6 +141,11 @@ const fluidProperties fluid
 
 particleFluidCoupling coupling(mesh, cloud, couplingProperties, fluid, alpha);
 
+// A restart takes the unrounded values of the fields written with the
+// user's writePrecision (restart/exactRestart.H): bitwise continuation
+const exactRestart exactFields(mesh);
+exactFields.readCopies(mesh);
+
 // The start's voidage becomes the old time of the first step
 alpha.oldTime();
 alphaf = fvc::interpolate(alpha);

@@ -47,6 +47,7 @@ Usage
 #include "demCloud.H"
 #include "particleFluidCoupling.H"
 #include "sceneAdvisor.H"
+#include "exactRestart.H"  // createFields.H of ccdmFoam uses it
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -135,6 +135,13 @@ void Foam::demCloud::initialise
         localBounds_ = boundBox(mesh.points(), false);
         localBounds_.inflate(1e-9);
 
+        // polyMesh::findCell builds the tet base points on its first call,
+        // and that build is collective (it synchronises across processor
+        // faces). locate() calls findCell only for particles inside a rank's
+        // bounds, so a rank holding no particle would never join it and the
+        // others would wait for ever: build it here, on every rank.
+        (void)mesh.tetBasePtIs();
+
         scalar minSize = GREAT;
         for (const scalar V : mesh.V())
         {
@@ -165,6 +172,40 @@ void Foam::demCloud::initialise
 
     initialiseParticles();
     locate();
+    reportParticlesPerRank();
+}
+
+
+void Foam::demCloud::reportParticlesPerRank() const
+{
+    if (!Pstream::parRun() || !meshPtr_)
+    {
+        return;
+    }
+
+    // Every rank still steps all particles (the DEM is replicated); the
+    // fluid-side work (sampling, forces, voidage) follows the owned ones
+    labelList owned(Pstream::nProcs(), 0);
+    owned[Pstream::myProcNo()] = nOwned_;
+    Pstream::gatherList(owned);
+    Pstream::scatterList(owned);
+
+    label total = 0;
+    label most = 0;
+    for (const label n : owned)
+    {
+        total += n;
+        most = max(most, n);
+    }
+    const scalar mean = scalar(total)/Pstream::nProcs();
+
+    Info<< "Particles per rank (in its part of the mesh):";
+    for (const label n : owned)
+    {
+        Info<< ' ' << n;
+    }
+    Info<< "; imbalance (most/mean) "
+        << num(mean > 0 ? most/mean : 1.0, 3).c_str() << endl;
 }
 
 
@@ -326,7 +367,11 @@ void Foam::demCloud::checkScene(const scalar deltaT) const
     {
         try
         {
-            world_->checkInside(0.01*dMin);
+            // a ratio of the diameter, as for the pair overlaps (an absolute
+            // 0.01 d given here once made the margin 1e-4 of that, and a
+            // restart at a time with a particle pressed 1e-4 d into a wall
+            // was refused as outside the domain)
+            world_->checkInside(maxOverlapRatio);
             world_->checkOverlaps(maxOverlapRatio);
         }
         catch (const dem::ParticleError& err)

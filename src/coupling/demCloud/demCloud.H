@@ -234,6 +234,10 @@ public:
             //  by exactly one rank; lost particles go to the nearest cell)
             void locate();
 
+            //- Log the particles each rank owns and the imbalance
+            //  (parallel runs; a rank may own none)
+            void reportParticlesPerRank() const;
+
             //- deltaT / DEM dt; FatalError if not an integer (1e-9)
             label nSubSteps(const scalar deltaT) const;
 

@@ -17,6 +17,7 @@ Description
 #include "OSspecific.H"
 #include "Pstream.H"
 #include "logPrecision.H"
+#include "timeFolderCheck.H"
 
 #include "dem/World.hpp"
 #include "dem/Insertion.hpp"
@@ -45,9 +46,16 @@ void Foam::demCloud::initialiseParticles()
         }
         catch (const std::exception& err)
         {
+            const word last = timeFolderCheck(time_, wordList())
+                .lastCompleteBefore(time_.value());
             FatalErrorInFunction
                 << "Cannot read the particles of time " << time_.timeName()
-                << " from " << statePath << ": " << err.what()
+                << " from " << statePath << ": " << err.what() << nl
+                << "    The last complete time before it is "
+                << (last.empty() ? word("none") : last)
+                << (last.empty() ? std::string() : " (ccdmFoam -"
+                    + timeFolderCheck::fallBackOption + " starts from it)")
+                    .c_str()
                 << exit(FatalError);
         }
 
@@ -91,10 +99,20 @@ void Foam::demCloud::initialiseParticles()
 
     if (time_.value() > 0)
     {
-        WarningInFunction
-            << "no " << statePath << ": inserting new particles at t = "
-            << time_.timeName() << " s (a restart reads the state of its "
-            << "start time; check startFrom/startTime)" << endl;
+        // a restart whose particles are missing must not become a new bed
+        if (!ins.allowAtRestart)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "No particles at the start time " << time_.timeName()
+                << ": " << statePath << " does not exist. A run that starts "
+                << "at t > 0 continues the particles written at that time; "
+                << "it inserts new ones only if demProperties "
+                << "particles.insertion has allowAtRestart true"
+                << exit(FatalIOError);
+        }
+        Info<< "No " << statePath << ": inserting new particles at t = "
+            << time_.timeName() << " s (particles.insertion allowAtRestart)"
+            << endl;
     }
 
     try
@@ -233,9 +251,32 @@ bool Foam::demCloud::write() const
         mkDir(dir);
         try
         {
-            world_->writeState(std::string(dir/"state"));
-            dem::writeParticlesVtp(*world_, std::string(dir/"particles.vtp"));
-            writeCsv(dir/"particles.csv");
+            // each file under a temporary name, renamed when complete: a
+            // file of these names is always a whole one
+            const auto atomically = [](const fileName& file, auto&& writer)
+            {
+                const fileName tmp(file + ".writing");
+                writer(tmp);
+                if (!Foam::mv(tmp, file))
+                {
+                    throw std::runtime_error
+                    (
+                        "cannot rename " + tmp + " to " + file
+                    );
+                }
+            };
+            atomically(dir/"state", [this](const fileName& f)
+            {
+                world_->writeState(std::string(f));
+            });
+            atomically(dir/"particles.vtp", [this](const fileName& f)
+            {
+                dem::writeParticlesVtp(*world_, std::string(f));
+            });
+            atomically(dir/"particles.csv", [this](const fileName& f)
+            {
+                writeCsv(f);
+            });
             writeSeries();
         }
         catch (const std::exception& err)

@@ -692,7 +692,7 @@ Foam::demPropertiesReader::readInsertion
     checkKeys
     (
         d, "particles.insertion",
-        {"number", "diameter", "material", "min", "max", "seed"}
+        {"number", "diameter", "material", "min", "max", "seed", "allowAtRestart"}
     );
     const std::string scope("particles.insertion");
 
@@ -708,6 +708,8 @@ Foam::demPropertiesReader::readInsertion
     ins.min = getVector(d, "min");
     ins.max = getVector(d, "max");
     ins.seed = d.getOrDefault<label>("seed", 1, keyType::LITERAL);
+    ins.allowAtRestart =
+        d.getOrDefault<bool>("allowAtRestart", false, keyType::LITERAL);
 
     ins.materialIndex = materialIndex(cfg, d, scope, "material", ins.material);
     if (!(cfg.materials[ins.materialIndex].density > 0))

@@ -74,6 +74,8 @@ public:
         point min = Zero;
         point max = Zero;
         label seed = 1;
+        //- insert when the run starts at t > 0 from a time without particles
+        bool allowAtRestart = false;
     };
 
     //- Fluid properties for the liquid collision damping

@@ -36,7 +36,7 @@ SourceFiles
 #define momentumLedger_H
 
 #include "volFields.H"
-#include "IOdictionary.H"
+#include "exactIOdictionary.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -67,7 +67,7 @@ class momentumLedger
         vectorField accelPrepaid_;
 
         //- Restart and balance bookkeeping, <time>/uniform/couplingState
-        IOdictionary state_;
+        exactIOdictionary state_;
 
 
     // Momentum balance [N s]

@@ -323,6 +323,13 @@ public:
                 return audit_;
             }
 
+            //- The step just done ended a coupling interval (a time
+            //  written now restarts exactly)
+            bool atIntervalEnd() const
+            {
+                return stepInInterval_ == 0;
+            }
+
             //- |particles + fluid + owed| / sum of |J_i| (round-off: ~1e-15)
             scalar momentumResidual() const
             {

@@ -1,5 +1,6 @@
 // Exact restart state of dem::World: a versioned little-endian binary file.
 #include "WorldImpl.hpp"
+#include "dem/StateFile.hpp"
 
 #include <algorithm>
 #include <cstring>
@@ -284,6 +285,19 @@ void World::readState(const std::string& fileName) {
     } catch (const std::runtime_error& e) {
         throw std::runtime_error(fileName + ": " + e.what());
     }
+}
+
+bool stateFileIsComplete(const std::string& fileName) {
+    std::ifstream is(fileName, std::ios::binary | std::ios::ate);
+    if (!is) return false;
+    const std::streamoff size = is.tellg();
+    if (size < static_cast<std::streamoff>(2 * sizeof(magic))) return false;
+    char head[8], tail[8];
+    is.seekg(0);
+    is.read(head, 8);
+    is.seekg(size - 8);
+    is.read(tail, 8);
+    return is && std::memcmp(head, magic, 8) == 0 && std::memcmp(tail, magic, 8) == 0;
 }
 
 }  // namespace dem

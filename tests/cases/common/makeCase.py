@@ -17,7 +17,7 @@ DEFAULTS = dict(
     sides="wall",              # wall | slip
     Uin=0.0,                   # inlet velocity (y) [m/s]
     inlet="inlet",             # inlet | wall (closed bottom)
-    deltaT=1e-3, endTime=0.01, writeInterval=10, writeFormat="ascii",
+    deltaT=1e-3, endTime=0.01, writeInterval=10, writeFormat="ascii", writePrecision=17,
     nOuter=1, nCorr=2,
     nu=1e-6, rho=1000.0, g="(0 -9.81 0)",
     # DEM
@@ -35,9 +35,10 @@ DEFAULTS = dict(
     functions="",
     alphaInlet="fixedValue",   # voidage BC on the inlet: fixedValue 1 | zeroGradient
     Uinit="(0 0 0)",
-    decomp="(2 1 1)",          # simple decomposition of the 2 processors
+    decomp="(2 1 1)",          # simple decomposition (its product is nProcs)
+    nProcs=2,                  # numberOfSubdomains
     decompRows=0,
-    wallInset=0.0,             # > 0: DEM walls x and y that far inside the mesh (a settled
+    wallInset=0.0,             # > 0: DEM walls x and y (z too if frontBack is not empty) that far inside the mesh (a settled
                                # bed's wall overlaps then stay inside the mesh bounds)              # > 0: manual decomposition, rows below it on processor 0
     libs="",                   # extra libraries for controlDict, e.g. "libccdmTestErgunDrag.so"
     pressureProbe="yes",       # surfaceFieldValue areaAverage(p_rgh) on the inlet every step
@@ -150,12 +151,13 @@ rho {p['rho']};
 simulationType laminar;
 """)
     e = p["wallInset"]
+    ez = e if fb != "empty" else 0.0   # a slab one particle thick keeps its z walls on the mesh
     if e > 0:
         walls = "\n".join(
             f"    {n} {{ type plane; point {pt}; normal {nv}; material wall; }}" for n, pt, nv in [
                 ("xMin", f"({e} 0 0)", "(1 0 0)"), ("xMax", f"({W - e} 0 0)", "(-1 0 0)"),
                 ("yMin", f"(0 {e} 0)", "(0 1 0)"), ("yMax", f"(0 {H - e} 0)", "(0 -1 0)"),
-                ("zMin", "(0 0 0)", "(0 0 1)"), ("zMax", f"(0 0 {T})", "(0 0 -1)")])
+                ("zMin", f"(0 0 {ez})", "(0 0 1)"), ("zMax", f"(0 0 {T - ez})", "(0 0 -1)")])
     else:
         walls = "    box { type domainBox; material wall; }"
     write(f"{case}/constant/demProperties", header("dictionary", "demProperties", "constant") + f"""
@@ -229,7 +231,7 @@ writeControl    timeStep;
 writeInterval   {p['writeInterval']};
 purgeWrite      0;
 writeFormat     {p['writeFormat']};
-writePrecision  17;
+writePrecision  {p['writePrecision']};
 writeCompression off;
 timeFormat      general;
 timePrecision   8;
@@ -297,7 +299,7 @@ PIMPLE
     else:
         method = f"method simple;\ncoeffs {{ n {p['decomp']}; }}"
     write(f"{case}/system/decomposeParDict", header("dictionary", "decomposeParDict", "system") + f"""
-numberOfSubdomains 2;
+numberOfSubdomains {p['nProcs']};
 {method}
 """)
 
