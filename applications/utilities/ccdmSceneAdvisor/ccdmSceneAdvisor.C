@@ -13,7 +13,8 @@ Description
     numerical settings suffice: density ratio, Archimedes number, terminal
     velocity and incipient fluidisation from the listed drag model, Reynolds
     and Stokes numbers at the inlet and terminal velocities, spin
-    parameter, d/dx, DEM step against contact time, fluid step against the
+    parameter, d/dx, DEM step against the contact laws' own contact times
+    and stable steps (dem::World::contactTimes), fluid step against the
     drag relaxation time. Each fluid force (and the liquid restitution) is
     estimated relative to the drag and to the buoyant weight:
 

@@ -11,8 +11,9 @@ Description
     numbers that decide which effects matter (density ratio, Archimedes
     number, particle Reynolds and Stokes numbers at the inlet and terminal
     velocities, incipient fluidisation and the expanded bed's voidage from
-    the listed drag model, spin parameter, d/dx, DEM step against contact
-    time, fluid step against the drag relaxation time), estimates each
+    the listed drag model, spin parameter, d/dx, DEM step against the
+    contact laws' own contact times and stable steps, fluid step against
+    the drag relaxation time), estimates each
     fluid force and the liquid restitution relative to the drag and to the
     buoyant weight at the operating state, and gives a verdict per effect:
 
@@ -48,7 +49,13 @@ Description
     \endverbatim
 
 SourceFiles
-    sceneAdvisor.C
+    sceneAdvisor.C            construction, the verdicts' bookkeeping
+    sceneAdvisorBed.C         the scene, the drag's equilibria, the bed
+    sceneAdvisorForces.C      the fluid forces at the operating state
+    sceneAdvisorCollisions.C  impact speed, liquid restitution
+    sceneAdvisorNumerics.C    DEM step (from the contact laws), coupling,
+                              fluid step, column, mesh, voidage model
+    sceneAdvisorWrite.C       the report, its compact form, JSON
 
 \*---------------------------------------------------------------------------*/
 
@@ -56,6 +63,7 @@ SourceFiles
 #define sceneAdvisor_H
 
 #include "sceneInput.H"
+#include "sceneNumbers.H"
 #include "Ostream.H"
 
 #include <ctime>
@@ -66,6 +74,8 @@ SourceFiles
 
 namespace Foam
 {
+
+class forceModelsByRole;
 
 //- Options of the scene advisor (all optional):
 //  spin          typical particle spin [rad/s]; < 0 (default): the rms spin
@@ -141,6 +151,36 @@ public:
 
 private:
 
+    //- The operating state the verdicts are made at, filled by compute's
+    //  steps in order (judgeBed, judgeFluidForces, judgeCollisions) and read
+    //  by the later ones
+    struct operatingState
+    {
+        scalar Wb = 0;                // buoyant weight of the mean particle [N]
+        sceneNumbers::dragLaw drag;   // the listed (else the reference) drag
+        bool dragListed = false;
+        std::string dragName;         // its models' type names
+        scalar uT = 0;                // terminal velocity
+        scalar eps0 = 0;              // packed voidage
+        scalar Umf = 0;               // incipient fluidisation
+        scalar U = 0;                 // inlet superficial velocity
+        bool settling = false;        // no inlet flow: a settling particle
+        bool fixedBed = false;        // U < U_mf
+        bool carriedOut = false;      // U >= u_t
+        scalar epsBed = 1;            // the bed's voidage at U
+        scalar ur = 0;                // slip
+        scalar FD = 0;                // drag at the operating state
+        scalar bedHeightExpanded = -1;
+        scalar aP = 0;                // release acceleration (with added mass)
+        scalar betaOp = 0;            // dF_D/du_r at the operating state
+        bool stateAgitated = false;   // the particle state's fluctuations measurable
+        scalar vImpact = 0;           // typical normal impact speed
+        bool impactsDistributed = false;  // Rayleigh-spread about vImpact
+        std::string impactWhy;        // where vImpact came from
+
+        bool moving() const { return !fixedBed; }
+    };
+
     // First member: the clock starts before the case is read
     std::clock_t clock0_;
     sceneInput input_;
@@ -151,6 +191,32 @@ private:
     scalar cpuSeconds_ = 0;
 
     void compute();
+
+    //- The scene's numbers, the drag's equilibria and the bed at the inlet
+    //  velocity (sceneAdvisorBed.C)
+    operatingState judgeBed(forceModelsByRole& models);
+
+    //- Each fluid force against the weight and the drag
+    //  (sceneAdvisorForces.C)
+    void judgeFluidForces(operatingState& op, forceModelsByRole& models);
+
+    //- The typical impact speed, into op (sceneAdvisorCollisions.C)
+    void estimateImpacts(operatingState& op) const;
+
+    //- The liquid restitution at the typical impact
+    //  (sceneAdvisorCollisions.C)
+    void judgeCollisions(const operatingState& op);
+
+    //- DEM step against the contact laws' times and stable steps, coupling
+    //  interval, fluid step, column, mesh and voidage model
+    //  (sceneAdvisorNumerics.C)
+    void judgeNumerics(const operatingState& op);
+
+    //- The DEM step against each contact law's contact time and stable
+    //  step, at the fastest impact expected where the law's time depends
+    //  on the impact speed (sceneAdvisorNumerics.C)
+    void judgeDemStep(const operatingState& op);
+
     void add
     (
         const std::string& key, const std::string& label, const scalar v,

@@ -97,9 +97,16 @@ Foam::sceneInput::sceneInput
         }
         readParticles(world.particles(), cfg, true);
         particleSource = stateFile;
+        contacts = contactsOf(world);
+        contactProbe_ = smallestParticlesOf(world, cfg.characteristicVelocity);
     }
-
-    readContacts(cfg);
+    if (stateFile.empty())
+    {
+        contacts = contactsOf(from.cloud.world());
+        contactProbe_ =
+            smallestParticlesOf(from.cloud.world(), cfg.characteristicVelocity);
+    }
+    characteristicVelocity = cfg.characteristicVelocity;
 
     if (UinGiven >= 0)
     {
@@ -237,43 +244,6 @@ void Foam::sceneInput::readParticles
     velocityFluctuation =
         nMovingDirections > 0 ? std::sqrt(sumVar/nMovingDirections) : 0;
     spinRms = std::sqrt(sumW2/n);
-}
-
-
-void Foam::sceneInput::readContacts(const dem::WorldConfig& cfg)
-{
-    // Effective masses from the mean particle with each material's density
-    for (const dem::ContactConfig& cc : cfg.contacts)
-    {
-        const dem::MaterialConfig& a = cfg.materials[cc.materialA];
-        const dem::MaterialConfig& b = cfg.materials[cc.materialB];
-        contact k;
-        k.name = a.name + "-" + b.name;
-        k.kn = cc.kn;
-        k.eta = cc.dampingN;
-        k.friction = cc.friction;
-        k.damping = cc.damping;
-        k.stokesCritical = cc.stokesCritical;
-
-        scalarList masses;
-        for (const dem::MaterialConfig* m : {&a, &b})
-        {
-            if (m->density > 0)
-            {
-                masses.append(m->density*particleVolume());
-            }
-        }
-        if (masses.empty())
-        {
-            continue;   // wall-wall: not a particle contact
-        }
-        k.wall = (masses.size() == 1);
-        k.mEff =
-            k.wall
-          ? masses[0]
-          : masses[0]*masses[1]/(masses[0] + masses[1]);
-        contacts.append(k);
-    }
 }
 
 

@@ -12,9 +12,10 @@ Description
 
     - the fluid (rho, mu, g): the fluidProperties of the solver's
       fluidForceList;
-    - the DEM: its step and contacts from the demCloud's dem::WorldConfig
+    - the DEM: its step from the demCloud's dem::WorldConfig
       (constant/demProperties read by demPropertiesReader, collisionDamping
-      applied);
+      applied), its contacts as the DEM's contact laws report them
+      (dem::World::contactTimes: contact time, restitution, stable step);
     - the particles: the demCloud's (its start-time state, read by
       dem::World::readState, or its insertion), or a state file given
       (-state, read by dem::World::readState into a world of the same
@@ -31,6 +32,7 @@ Description
 
 SourceFiles
     sceneInput.C
+    sceneInputContacts.C
 
 \*---------------------------------------------------------------------------*/
 
@@ -42,12 +44,15 @@ SourceFiles
 #include "volFieldsFwd.H"
 #include "DynamicList.H"
 
+#include <memory>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace dem
 {
     struct ParticleStore;
     struct WorldConfig;
+    class World;
 }
 
 namespace Foam
@@ -73,18 +78,47 @@ public:
         const label couplingInterval;       //!< fluid steps per coupling step
     };
 
-    //- One contact law of the DEM configuration
+    //- One contact of the scene (a particle-particle pair of materials or
+    //  a particle material against a wall material) as its contact law
+    //  reports it (dem::World::contactTimes: the law's contact time,
+    //  restitution and stable step, for the smallest particles of the
+    //  materials, at the impact speed characteristicVelocity where the law
+    //  depends on it), with what the advisor's other verdicts read
     struct contact
     {
         word name;            // e.g. glass-wall
         bool wall = false;    // one side has no density
-        scalar kn = 0;
-        scalar eta = 0;       // dampingN
+        word law;             // linear | hertzMindlin | ...
+        scalar tContact = 0;  // contact time [s]
+        scalar restitution = 0;   // dry restitution
+        scalar stableStep = 0;    // explicit stability limit of the DEM step [s]
+        scalar impactSpeed = 0;   // normal impact speed of the report [m/s]
+        scalar radius = 0;        // particle radius the report is for [m]
+        scalar mEff = 0;          // effective mass of the pair [kg]
+        scalar kn = 0;            // law linear: spring [N/m] (else 0)
+        scalar eta = 0;           // law linear: dampingN [kg/s] (else 0)
         scalar friction = 0;
         word damping;         // dry | liquid (after collisionDamping)
         scalar stokesCritical = 10;
-        scalar mEff = 0;      // effective mass of the pair [kg]
     };
+
+    //- The contacts of a DEM world, as its laws report them (pairs of
+    //  materials without particles are left out: nothing to judge)
+    static DynamicList<contact> contactsOf(const dem::World& world);
+
+    //- The same contacts with the laws evaluated at another normal impact
+    //  speed [m/s] (a law whose contact time depends on it, e.g. Hertz's):
+    //  a world of the same configuration at that characteristicVelocity,
+    //  holding one of the smallest particles of each material of this one
+    static DynamicList<contact> contactsAt
+    (
+        const dem::World& world,
+        const scalar impactSpeed
+    );
+
+    //- contactsAt the scene's particles (the world the contacts were
+    //  taken from)
+    DynamicList<contact> contactsAt(const scalar impactSpeed) const;
 
     // Fluid
     scalar rhoF = 0;
@@ -113,6 +147,7 @@ public:
     // DEM
     scalar dtDem = 0;
     DynamicList<contact> contacts;
+    scalar characteristicVelocity = 1;   // the impact speed of contacts [m/s]
     label couplingInterval = 1;   // fluid steps per coupling step
 
     // Coupling: the solver's force models (each says what it is)
@@ -157,13 +192,26 @@ public:
 
 private:
 
+    //- The scene's contacts at another impact speed (contactsAt): one of
+    //  the smallest particles of each material in a world of the solver's
+    //  configuration
+    std::shared_ptr<const dem::World> contactProbe_;
+
+    //- A world of this one's configuration at the impact speed v
+    //  (characteristicVelocity) holding one of the smallest particles of
+    //  each material (what contactTimes reads)
+    static std::shared_ptr<const dem::World> smallestParticlesOf
+    (
+        const dem::World& world,
+        const double v
+    );
+
     void readParticles
     (
         const dem::ParticleStore& p,
         const dem::WorldConfig& cfg,
         const bool fromState
     );
-    void readContacts(const dem::WorldConfig& cfg);
     void readInlet(const volVectorField& U);
     void measureMesh(const fvMesh& mesh);
 };

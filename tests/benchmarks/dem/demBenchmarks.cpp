@@ -2,7 +2,9 @@
 //   SettledBed   the 1600-particle bed of Table 1 settled by LIGGGHTS (settled.dump), 6 walls,
 //                dt 5e-7 s, skin 1e-3 m: the same bed LIGGGHTS's in.bench steps
 //   SettledBedHertz  the same bed with the Hertz-Mindlin law (glass: E 63 GPa, nu 0.25,
-//                e 0.862, friction 0.3; t_c 24 us at 0.2 m/s, as the linear law's 24.4 us)
+//                e 0.862, friction 0.3; t_c 22.7 us for a pair at 0.2 m/s, near the linear law's
+//                24.4 us), as LIGGGHTS's model.hertz.in
+//   (both beds also report contacts, wall contacts, bed height and the contact times)
 //   AgitatedBed  the same bed with in-plane velocity kicks (uniform in [-a, a], a = 0.1 sqrt(1.5)),
 //                re-drawn every 1000 steps outside the timing (as in.bench's mode agitated)
 //   Box3D/N      N spheres (1e4, 1e5, 1e6) as a dense granular gas in a closed 3-D box
@@ -29,6 +31,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 using dem::Vec3;
 
@@ -63,8 +66,12 @@ std::string dumpPath() {
     return env ? env : CCDM_LIGGGHTS_DUMP;
 }
 
-// The Hertz-Mindlin law in place of Table 1's linear one, for every contact.
+// The Hertz-Mindlin law in place of Table 1's linear one, for every contact; the wall is glass
+// too (LIGGGHTS's primitive wall of type 1, tests/benchmarks/peers/liggghts/model.hertz.in).
 dem::WorldConfig hertzGlass(dem::WorldConfig c) {
+    // the contact times reported (t_contact_*) are for impacts at 0.2 m/s, the speed at which E
+    // was chosen to give about the linear law's 24.4 us (doc/dem.md section 1.7)
+    c.characteristicVelocity = 0.2;
     for (auto& cc : c.contacts) {
         const int a = cc.materialA, b = cc.materialB;
         cc = dem::ContactConfig{};
@@ -98,6 +105,12 @@ std::unique_ptr<dem::World> settledBedFromDump(bool hertz = false) {
     auto w = std::make_unique<dem::World>(hertz ? hertzGlass(cfg) : cfg);
     w->addParticles(seeds);
     return w;
+}
+
+// Mean and largest particle centre height (y) [m].
+std::pair<double, double> centreHeights(const dem::World& w) {
+    const auto& p = w.particles();
+    return {p.x.row(1).mean(), p.x.row(1).maxCoeff()};
 }
 
 double bedTopMean(const dem::World& w) {
@@ -158,6 +171,20 @@ long contactsAbove(const dem::World& w, double minOverlap) {
     return n;
 }
 
+// Particle-wall contacts with the faces of the box [boxMin, boxMax] normal to the axes from
+// firstAxis to lastAxis with an overlap above minOverlap, from the positions (as
+// compareLiggghts.sh counts them in LIGGGHTS's dump). The front/back (z) faces are one diameter
+// apart: every particle overlaps one of them by a nanometre or less, so they are counted apart.
+long wallContactsAbove(const dem::World& w, double minOverlap, int firstAxis, int lastAxis) {
+    const auto& p = w.particles();
+    long n = 0;
+    for (Eigen::Index i = 0; i < p.size(); ++i)
+        for (int k = firstAxis; k <= lastAxis; ++k)
+            n += (p.radius[i] - (p.x(k, i) - boxMin[k]) > minOverlap) +
+                 (p.radius[i] - (boxMax[k] - p.x(k, i)) > minOverlap);
+    return n;
+}
+
 void SettledBed(benchmark::State& state, bool hertz) {
     auto w = settledBedFromDump(hertz);
     w->run(relaxSteps());
@@ -171,7 +198,18 @@ void SettledBed(benchmark::State& state, bool hertz) {
     state.counters["pp_contacts_over_1nm"] = static_cast<double>(contactsAbove(*w, 1e-9));
     state.counters["max_overlap_d"] = d.maxOverlapRatio;
     state.counters["wall_contacts"] = static_cast<double>(d.wallContactCount);
+    state.counters["wall_contacts_xy"] = static_cast<double>(wallContactsAbove(*w, 0, 0, 1));
+    state.counters["wall_contacts_z_over_1nm"] =
+        static_cast<double>(wallContactsAbove(*w, 1e-9, 2, 2));
     state.counters["bed_top_mean_m"] = bedTopMean(*w);
+    const auto [yMean, yMax] = centreHeights(*w);
+    state.counters["centre_y_mean_m"] = yMean;
+    state.counters["centre_y_max_m"] = yMax;
+    for (const auto& t : w->contactTimes()) {  // the law's own contact time and restitution
+        const std::string k = t.isWall ? "wall" : "pp";
+        state.counters["t_contact_" + k + "_us"] = 1e6 * t.tContact;
+        state.counters["restitution_" + k] = t.restitutionDry;
+    }
     state.counters["ke_J"] = d.kineticEnergyTranslational + d.kineticEnergyRotational;
     state.counters["list_builds"] = static_cast<double>(d.neighbourListBuilds);
 }

@@ -33,6 +33,13 @@ Ladders (one setting changed from the base run of each case):
                     reference again with a round-off perturbation
   cost              the cost of each effect per DEM step: no forces, drag only,
                     drag + buoyancy + one liquid effect, from the same state
+  contactLaw        Hertz-Mindlin at the linear law's contact time: E chosen
+                    per pair so that t_c at characteristicVelocity 0.1 m/s
+                    and e equal the linear law's (24.4 / 34.4 us, 0.862 /
+                    0.900); bed (liquid forces, dry collisions) against the
+                    linear law, with its own noise floor; the collisions; the
+                    DEM alone on the settled bed (CPU per particle-step).
+                    In --quick only when asked for (--only contactLaw).
 
 Output (in --out, default build/fidelityLadder/<mode>): results.csv (one row
 per run), error_vs_walltime.png (Pareto front marked), summary.md (the
@@ -238,6 +245,86 @@ def compose(*edits):
 
 
 # --------------------------------------------------------------------------
+# Hertz-Mindlin at the linear law's contact time (ladder contactLaw)
+
+HERTZ_V = 0.1      # characteristicVelocity [m/s]: the collisions' impact speed
+POISSON = 0.25     # glass (doc/dem.md section 1.7)
+KN, ETA = 1.5e6, 1.1   # Table 1's linear law (doc/dem.md section 1.1)
+
+
+def linear_contact(m_eff, kn=KN, eta=ETA):
+    """Contact time and dry restitution of the linear spring-dashpot
+    (doc/dem.md section 1.1)."""
+    tc = math.pi/math.sqrt(kn/m_eff - (eta/(2*m_eff))**2)
+    zeta = eta/(2*math.sqrt(m_eff*kn))
+    return tc, math.exp(-math.pi*zeta/math.sqrt(1 - zeta*zeta))
+
+
+def hertz_tau(e, h=1e-4):
+    """Duration of the dimensionless Hertz collision with the Tsuji damping
+    of restitution e, x'' = -x^(3/2) - sqrt(5) |beta| x^(1/4) x', x(0) = 0,
+    x'(0) = 1, beta = ln e/sqrt(ln^2 e + pi^2) (doc/dem.md section 1.7):
+    t_c = tau (m*/K)^(2/5) v^(-1/5), K = 4/3 E* sqrt(R*). RK4, the end
+    interpolated in the last step."""
+    le = math.log(e)
+    b = math.sqrt(5)*abs(le/math.sqrt(le*le + math.pi**2))
+
+    def acc(x, u):
+        xp = max(x, 0.0)
+        return -xp**1.5 - b*xp**0.25*u
+    x, u, t = 0.0, 1.0, 0.0
+    while True:
+        k1x, k1u = u, acc(x, u)
+        k2x, k2u = u + h/2*k1u, acc(x + h/2*k1x, u + h/2*k1u)
+        k3x, k3u = u + h/2*k2u, acc(x + h/2*k2x, u + h/2*k2u)
+        k4x, k4u = u + h*k3u, acc(x + h*k3x, u + h*k3u)
+        xn = x + h/6*(k1x + 2*k2x + 2*k3x + k4x)
+        un = u + h/6*(k1u + 2*k2u + 2*k3u + k4u)
+        if xn <= 0 and t > 0:
+            return t + h*x/(x - xn)
+        x, u, t = xn, un, t + h
+
+
+def hertz_contacts():
+    """Per pair (name, Young's modulus E, restitution e, t_c): the
+    Hertz-Mindlin contact whose t_c at HERTZ_V and e are the linear law's,
+    for the reference spheres (m* = m/2, R* = r/2 for a pair; m, r for the
+    wall; the same E and nu on both sides: E* = E/(2 (1 - nu^2)))."""
+    m = SCENE.rho_p*SCENE.vp
+    r = SCENE.d/2
+    out = []
+    for pair, m_eff, r_eff in (("glass-glass", m/2, r/2), ("glass-wall", m, r)):
+        tc, e = linear_contact(m_eff)
+        k = m_eff*(hertz_tau(e)/(tc*HERTZ_V**0.2))**2.5
+        e_star = k/(4.0/3.0*math.sqrt(r_eff))
+        out.append((pair, 2*(1 - POISSON**2)*e_star, e, tc))
+    return out
+
+
+def hertz_entry(E, e):
+    return ("law hertzMindlin; youngsModulus %.8g; poissonsRatio %g; restitution %.8g; friction 0.3;"
+            % (E, POISSON, e))
+
+
+def hertz_law(case):
+    """The case's contacts as Hertz-Mindlin at the linear law's t_c and e."""
+    p = os.path.join(case, "constant", "demProperties")
+    for pair, E, e, _ in hertz_contacts():
+        sub(p, r"^(\s*%s\s*)\{[^}]*\}" % re.escape(pair), r"\g<1>{ %s }" % hertz_entry(E, e))
+    set_top(p, "characteristicVelocity", "%g" % HERTZ_V)
+
+
+def scene_check_contact_times(log):
+    """The DEM scene check's t_c per contact (demCloud::checkScene)."""
+    try:
+        txt = open(log).read()
+    except OSError:
+        return {}
+    return {m.group(1): float(m.group(2)) for m in
+            re.finditer(r"contact (\S+) \(law \w+\): t_c = (\S+) s", txt)}
+
+
+# --------------------------------------------------------------------------
 # Running
 
 
@@ -413,6 +500,8 @@ class Ladder:
                     best = t
             row.update(best)
             row["repeats"] = repeats
+            tcs = scene_check_contact_times(os.path.join(case, "log.ccdmFoam"))
+            row["tContactPair"], row["tContactWall"] = tcs.get("glass-glass"), tcs.get("glass-wall")
             if not cost:
                 row.update(self.measure_bed(case, window))
             row["status"] = "ok"
@@ -481,12 +570,12 @@ class Ladder:
 
     # ---- the DEM-only collision case
 
-    def collision_run(self, ladder, name, setting, value, dt, v=0.1, damping="dry"):
+    def collision_run(self, ladder, name, setting, value, dt, v=0.1, damping="dry", law="linear"):
         case = os.path.join(self.runs_dir, "collision_" + name)
         row = dict(case="collision", ladder=ladder, run=name, setting=setting, value=value,
                    reference="analytic")
         try:
-            write_collision_case(case, dt, v, damping)
+            write_collision_case(case, dt, v, damping, law)
             rc, wall = sh("demFoam", case, "log.demFoam")
             row["wall_s"] = wall
             if rc != 0:
@@ -512,6 +601,62 @@ class Ladder:
         except Exception as e:
             row["status"] = "failed: %s" % e
         self.add(row)
+
+    # ---- the DEM alone on the settled bed: the contact law's cost
+
+    def dem_cost_run(self, ladder, name, setting, edit, sims=(0.01, 0.04)):
+        """demFoam on the settled packing (1600 spheres, ~3200 contacts, at
+        rest): CPU s per particle-step from the difference of two runs of
+        `sims` seconds (the process's CPU time, so start-up and reading
+        cancel)."""
+        import resource
+        case = os.path.join(self.runs_dir, "demBed_" + name)
+        row = dict(case="demBed", ladder=ladder, run=name, setting=setting, value="", reference="")
+        try:
+            cpu = []
+            for sim in sims:
+                if os.path.exists(case):
+                    shutil.rmtree(case)
+                os.makedirs(os.path.join(case, "0"))
+                for d in ("constant", "system"):
+                    shutil.copytree(os.path.join(BED_TUTORIAL, "packing", d), os.path.join(case, d))
+                cd = os.path.join(case, "system", "controlDict")
+                set_top(cd, "endTime", "%g" % sim)
+                set_top(cd, "writeInterval", "%g" % sim)
+                shutil.copytree(PACKING, os.path.join(case, "0", "particles"))
+                edit(case)
+                before = resource.getrusage(resource.RUSAGE_CHILDREN)
+                rc, wall = sh("demFoam", case, "log.demFoam")
+                after = resource.getrusage(resource.RUSAGE_CHILDREN)
+                if rc != 0:
+                    raise RuntimeError("demFoam exit %d" % rc)
+                cpu.append((after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime))
+            n_dem = int(round((sims[1] - sims[0])/5e-7))
+            row.update(dict(cpu_s=cpu[1] - cpu[0], wall_s=wall, sim_s=sims[1] - sims[0], n_dem=n_dem,
+                            repeats=1, nsPerParticleStep=1e9*(cpu[1] - cpu[0])/(n_dem*SCENE.n)))
+            tcs = scene_check_contact_times(os.path.join(case, "log.demFoam"))
+            row["tContactPair"], row["tContactWall"] = tcs.get("glass-glass"), tcs.get("glass-wall")
+            row["status"] = "ok"
+        except Exception as e:
+            row["status"] = "failed: %s" % e
+        self.add(row)
+
+    def keep_fastest_dem_cost(self):
+        """Of the interleaved DEM-only repeats, the fastest of each law (the
+        least disturbed on a shared machine), with the median and the
+        slowest beside it (the spread the load makes)."""
+        runs = [r for r in self.rows if r["case"] == "demBed" and r["status"] == "ok"]
+        keep = {}
+        for r in runs:
+            if r["run"] not in keep or r["cpu_s"] < keep[r["run"]]["cpu_s"]:
+                keep[r["run"]] = r
+        for name, r in keep.items():
+            ns = sorted(x["nsPerParticleStep"] for x in runs if x["run"] == name)
+            r["repeats"] = len(ns)
+            r["nsPerParticleStepMedian"] = ns[len(ns)//2]
+            r["nsPerParticleStepMax"] = ns[-1]
+        self.rows = [r for r in self.rows if r["case"] != "demBed" or r is keep.get(r["run"])]
+        self.write_csv()
 
     def add(self, row):
         self.rows.append(row)
@@ -575,6 +720,20 @@ class Ladder:
                 ("cost", "gasPreset", "gas CCDM preset", "", preset("gas"), None),
                 ("cost", "liquidPreset", "liquid CCDM preset", "", base, None),
             ]
+        # Hertz-Mindlin at the linear law's contact time, against the linear
+        # law with the same forces and dry collisions (the liquid damping is
+        # the linear law's only), and the noise floor of that pair of runs
+        law = not q or "contactLaw" in (self.a.only or [])
+        self.law_wanted = law and (not self.a.only or "contactLaw" in self.a.only)
+        dry = liquid_less("liquidRestitution")
+        if law:
+            bed += [
+                ("contactLaw", "linearDry", "linear law, dry restitution (reference)", "", dry, "linearDry"),
+                ("contactLaw", "hertzEqualTc", "Hertz-Mindlin at equal t_c (%g m/s) and e" % HERTZ_V, "",
+                 compose(dry, hertz_law), "linearDry"),
+                ("contactLaw", "linearDryNoise", "linear law, dry, p tolerance 1e-9 (noise floor)", "",
+                 compose(dry, perturb_pressure_tolerance), "linearDry"),
+            ]
         # settling sphere: (ladder, name, setting, value, edit)
         settle.append(("base", "settle", "drag + pressureGradient + addedMass, dT 5e-4 (base)", "", base))
         settle.append(("fluidStep", "settle_dT2e-3", "fluid step 2e-3 s", 2e-3, fluid_step(2e-3)))
@@ -597,6 +756,12 @@ class Ladder:
                          dt, dt, 0.1, "dry"))
         for v in ((0.02, 0.1) if q else (0.01, 0.02, 0.05, 0.1, 0.3)):
             coll.append(("liquidRestitution", "coll_liquid_v%g" % v, "liquid law, impact %g m/s" % v, v, 5e-7, v, "liquid"))
+        if law:
+            coll.append(("contactLaw", "coll_linear_v0.1", "linear law (reference), impact 0.1 m/s", 0.1,
+                         5e-7, 0.1, "dry"))
+            for v in (0.02, 0.1, 0.3):
+                coll.append(("contactLaw", "coll_hertz_v%g" % v, "Hertz-Mindlin at equal t_c, impact %g m/s" % v,
+                             v, 5e-7, v, "dry", "hertzMindlin"))
         only = set(self.a.only or [])
         keep = lambda lad: not only or lad in only or lad == "base"
         kinds = set(self.a.cases or ["bed", "settling", "collision"])
@@ -673,6 +838,13 @@ class Ladder:
                   % (len(self.rows), len(coll_plan) + len(settle_plan) + len(bed_plan)), flush=True)
         for c in coll_plan:
             self.collision_run(*c)
+        if self.law_wanted and "collision" in set(self.a.cases or ["collision"]) \
+                and not any(r["case"] == "demBed" for r in self.rows):
+            # interleaved, so that both laws see the same machine load
+            for _ in range(self.a.cost_repeats):
+                self.dem_cost_run("contactLaw", "linear", "DEM only, linear law", lambda c: None)
+                self.dem_cost_run("contactLaw", "hertz", "DEM only, Hertz-Mindlin at equal t_c", hertz_law)
+            self.keep_fastest_dem_cost()
         for s in settle_plan:
             self.settling_run(*s, ref="settle_ODE")
         if bed_plan:
@@ -871,7 +1043,8 @@ class Ladder:
                "varUx", "varUxErr", "varUy", "varUyErr", "spinRms",
                "uEnd", "uEndODE", "uTerminalErr", "t95", "t95ODE", "t95Err",
                "impactVelocity", "ePair", "ePairExpected", "ePairErr", "eWall", "eWallExpected", "eWallErr",
-               "errMax"]
+               "tContactPair", "tContactWall", "cpu_s", "nsPerParticleStep", "nsPerParticleStepMedian",
+               "nsPerParticleStepMax", "errMax"]
 
     def write_csv(self):
         p = os.path.join(self.out, "results.csv")
@@ -1013,13 +1186,15 @@ def write_state(path, x, v, d, rho, material=0, n_materials=2, n_walls=6):
         f.write(b"ccdmDEM\n")
 
 
-def write_collision_case(case, dt, v, damping):
+def write_collision_case(case, dt, v, damping, law="linear"):
     if os.path.exists(case):
         shutil.rmtree(case)
     for d in ("constant", "system", "0/particles"):
         os.makedirs(os.path.join(case, d))
     with open(os.path.join(case, "constant", "demProperties"), "w") as f:
         f.write(COLLISION_DEM.format(dt=dt, damping=damping))
+    if law == "hertzMindlin":
+        hertz_law(case)
     shutil.copy(os.path.join(BED_TUTORIAL, "constant", "transportProperties"), os.path.join(case, "constant"))
     with open(os.path.join(case, "constant", "g"), "w") as f:
         f.write('FoamFile { version 2.0; format ascii; class uniformDimensionedVectorField; location "constant"; object g; }\n'

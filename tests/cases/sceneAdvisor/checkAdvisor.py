@@ -241,6 +241,41 @@ def main():
     expect(av["liquidRestitution"]["level"] == "WARNING" and not av["liquidRestitution"]["listed"],
            "neglected liquid restitution (e lowered %.1f %%) -> WARNING" % (100*(1 - f_hand)))
 
+    print("8. Hertz-Mindlin contacts (e = 1), characteristicVelocity 0.2 m/s")
+    hz = load(work, "hertz")
+    hq, hv = hz["quantities"], verdicts(hz)
+    # Hertz's undamped impact (Johnson 1985, section 11.4; doc/dem.md 1.7):
+    # t_c = C (m*^2/(R* E*^2 v))^(1/5), C = 2 (2/5) B(2/5, 1/2) (15/16)^(2/5)
+    # = 2.868; glass on glass and on the wall, E* = E/(2 (1 - nu^2)).
+    # Tolerance 1e-6: the DEM integrates the collision to ~1e-12 and the
+    # JSON has 8 digits; a wrong m* (m instead of m/2) is off by 32 %.
+    c_hertz = 2*0.4*math.gamma(0.4)*math.gamma(0.5)/math.gamma(0.9)*(15/16)**0.4
+    e_star = 63e9/(2*(1 - 0.25**2))
+    m = RHOP*math.pi/6*d**3
+
+    def t_hertz(m_eff, r_eff, v):
+        return c_hertz*(m_eff**2/(r_eff*e_star**2*v))**0.2
+
+    for key, m_eff, r_eff in (("Pair", m/2, d/4), ("Wall", m, d/2)):
+        t_hand = t_hertz(m_eff, r_eff, 0.2)
+        expect(abs(hq["tContact" + key] - t_hand) < 1e-6*t_hand,
+               "t_c %s %.6g us vs Hertz at 0.2 m/s %.6g us"
+               % (key.lower(), 1e6*hq["tContact" + key], 1e6*t_hand))
+        expect(abs(hq["restitutionDry" + key] - 1) < 1e-6,
+               "restitution %s %.6g = the law's 1" % (key.lower(), hq["restitutionDry" + key]))
+        # judged at the fastest impact, u_t > characteristicVelocity
+        u_t = hq["uTerminal"]
+        fast = t_hertz(m_eff, r_eff, u_t)/5e-7
+        expect(abs(hq.get("stepsPerContactFastest" + key, -1) - fast) < 1e-6*fast,
+               "t_c/dt %s at u_t = %.4g m/s: %.5g vs %.5g"
+               % (key.lower(), u_t, hq.get("stepsPerContactFastest" + key, -1), fast))
+    dem_pair = hv.get("DEM step glass-glass", {"message": ""})["message"]
+    expect("fastest expected impact" in dem_pair and "raise it" in dem_pair,
+           "the DEM step verdict names the fastest impact: " + dem_pair)
+    lr = hv["liquidRestitution"]
+    expect(lr["level"] != "WARNING" or "law hertzMindlin has no liquid damping" in lr["message"],
+           "the liquid-restitution advice says the law has no liquid damping: " + lr["message"])
+
     print("7. ccdmFoam's start-up check (settling sphere, 2 steps)")
     try:
         log = open(os.path.join(work, "solver", "log.ccdmFoam")).read()
