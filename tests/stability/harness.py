@@ -82,6 +82,7 @@ DEFAULTS = dict(
     logInterval=10,
     functions="",       # system/controlDict functions (e.g. PRESSURE_DROP_FUNCTIONS)
     couplingExtra="",   # more couplingProperties entries (couplingInterval, collisionDamping, ...)
+    contacts=None,      # demProperties text replacing the contacts { } block (e.g. another law)
 )
 
 
@@ -283,6 +284,16 @@ def makeCase(dest, **kw):
             if new != text:
                 with open(path, "w") as fh:
                     fh.write(new)
+    if p["contacts"] is not None:
+        path = os.path.join(dest, "constant", "demProperties")
+        with open(path) as fh:
+            text = fh.read()
+        text, n = re.subn(r"\ncontacts\n\{.*?\n\}\n", "\n" + p["contacts"].strip() + "\n",
+                          text, count=1, flags=re.S)
+        if n != 1:
+            raise RuntimeError("makeCase: no contacts block in the template's demProperties")
+        with open(path, "w") as fh:
+            fh.write(text)
     # front/back walls in 3D: p_rgh and alpha need a gradient BC, not noSlip
     if p["nz"] > 1:
         for f in ("p_rgh", "alpha"):
@@ -348,6 +359,15 @@ def terminalVelocity(d, rhoP, rhoF=RHO_F, mu=MU_F, g=G):
         F = math.pi / 8 * cd * rhoF * d * d * u * u
         lo, hi = (u, hi) if F < W else (lo, u)
     return 0.5 * (lo + hi)
+
+
+def hertzContactTime(E, nu, rEff, mEff, v, Ewall=None, nuWall=None):
+    """Undamped Hertz impact duration 2.868 (m*^2/(R* E*^2 v))^(1/5) (Johnson 1985,
+    doc/dem.md section 1.7); E* = 1/((1-nu^2)/E + (1-nu_w^2)/E_w), the second body
+    the same material unless given."""
+    Ew, nuw = (E, nu) if Ewall is None else (Ewall, nuWall)
+    Estar = 1.0 / ((1 - nu**2) / E + (1 - nuw**2) / Ew)
+    return 2.868 * (mEff**2 / (rEff * Estar**2 * v))**0.2
 
 
 def contactTime(kn, eta, mEff):
