@@ -20,6 +20,7 @@ include(GoogleTest)
 enable_testing()
 
 add_subdirectory(dem)
+add_subdirectory(benchmarks/dem/stokesRebound)  # a study, no Google Benchmark needed
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND)

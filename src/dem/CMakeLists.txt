@@ -15,6 +15,7 @@ add_library(ccdmDem STATIC
     src/ContactLaw.cpp
     src/World.cpp
     src/ContactForces.cpp
+    src/LubricationForces.cpp
     src/StateIO.cpp
     src/Insertion.cpp
     src/VtkWriter.cpp

@@ -420,6 +420,9 @@ dem::WorldConfig Foam::demPropertiesReader::read
                     "constantTorque or epsd"
                 );
             }
+            // squeeze-film lubrication beside either law (doc/dem.md 1.10)
+            const bool lubrication =
+                c.getOrDefault<bool>("lubrication", false, keyType::LITERAL);
 
             // The keys of this law and rolling kind only: a coefficient of
             // another law (kn for hertzMindlin) or a misspelt one is refused
@@ -445,6 +448,12 @@ dem::WorldConfig Foam::demPropertiesReader::read
             {
                 known.push_back("rollingStiffnessFactor");
                 known.push_back("rollingDamping");
+            }
+            known.push_back("lubrication");
+            if (lubrication)
+            {
+                known.push_back("lubricationCutoff");
+                known.push_back("lubricationRoughness");
             }
             checkKeys(c, scope, known);
 
@@ -509,6 +518,13 @@ dem::WorldConfig Foam::demPropertiesReader::read
                 coefficient("rollingStiffnessFactor", false);
                 coefficient("rollingDamping", false);
             }
+            cc.lubrication = lubrication;
+            if (lubrication)
+            {
+                coefficient("lubricationCutoff", true);
+                coefficient("lubricationRoughness", true);
+            }
+            needLiquid = needLiquid || lubrication;  // the viscosity
 
             if (law == "hertzMindlin")
             {
@@ -597,11 +613,11 @@ dem::WorldConfig Foam::demPropertiesReader::read
             runTime,
             collisionDamping == "liquid"
           ? std::string("collisionDamping liquid")
-          : std::string("demProperties: a contact with damping liquid")
+          : std::string("demProperties: a contact with damping liquid or lubrication")
         );
         for (auto& cc : cfg.contacts)
         {
-            if (cc.damping == "liquid")
+            if (cc.damping == "liquid" || cc.lubrication)
             {
                 cc.fluidViscosity = fluid.mu;
                 cc.fluidDensity = fluid.rho;

@@ -33,9 +33,12 @@ Description
     poissonsRatio2 (the second body); no kn/dampingN/kt/dampingT/damping,
     and not with couplingProperties collisionDamping liquid. rolling none
     (default), constantTorque or epsd: rollingFriction; epsd also
-    rollingStiffnessFactor (2.25), rollingDamping (0). The coefficients of
-    a law go by name into dem::ContactConfig::coefficients; the DEM checks
-    their ranges (doc/dem.md sections 1.7-1.8).
+    rollingStiffnessFactor (2.25), rollingDamping (0). lubrication false
+    (default) or true, beside either law: lubricationCutoff h_co [m] and
+    lubricationRoughness h_r [m], the viscosity from transportProperties
+    (doc/dem.md section 1.10). The coefficients of a law go by name into
+    dem::ContactConfig::coefficients; the DEM checks their ranges
+    (doc/dem.md sections 1.7-1.8, 1.10).
 
 SourceFiles
     demPropertiesReader.C

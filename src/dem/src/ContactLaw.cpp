@@ -64,7 +64,10 @@ void LawCoefficients::finish() const {
         if (!asked_.count(key))
             throw ConfigError(base_ + key + " = " + formatNumber(value) + ": not a coefficient of law " +
                               law_ + " (its coefficients: " + known() + ")" +
-                              (key.rfind("rolling", 0) == 0 ? "; rolling resistance needs `rolling`" : ""));
+                              (key.rfind("rolling", 0) == 0 ? "; rolling resistance needs `rolling`" : "") +
+                              (key.rfind("lubrication", 0) == 0 && !asked_.count("lubricationCutoff")
+                                   ? "; lubrication needs `lubrication true`"
+                                   : ""));
 }
 
 namespace {

@@ -34,6 +34,7 @@
 
 #include "laws/HertzMindlin.hpp"
 #include "laws/LinearSpringDashpot.hpp"
+#include "laws/Lubrication.hpp"
 #include "laws/RollingResistance.hpp"
 
 #include <string>
@@ -96,6 +97,7 @@ struct PairLaw {
     std::string name;  // "glass-glass"
     int kind = -1;     // index in ContactLaws
     RollingResistance rolling;
+    Lubrication lubrication;  // beside any law (off unless ContactConfig::lubrication)
 };
 
 }  // namespace dem::detail

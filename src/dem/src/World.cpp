@@ -102,6 +102,7 @@ World::Impl::Impl(WorldConfig c) : cfg(std::move(c)) {
         slot.kind = detail::lawKindOf(c.law, name);
         detail::LawCoefficients coefficients(c, name, detail::lawName(slot.kind));
         slot.rolling = detail::RollingResistance::make(c, coefficients);
+        slot.lubrication = detail::Lubrication::make(c, coefficients);
         detail::withLawKind(slot.kind, [&](auto tag) {
             using Law = typename decltype(tag)::type;
             auto& table = lawTable<Law>();
@@ -173,6 +174,19 @@ World::Impl::Impl(WorldConfig c) : cfg(std::move(c)) {
             }
         planes.push_back(pw);
     }
+    // lubrication: its table, and the list's reach extended by the largest cut-off (the skin
+    // alone lists pairs only out to r_i + r_j + skin; with the extra reach a pair listed at no
+    // build can close in to h_co, not nearer, before the next rebuild: skin/2 per particle)
+    lubrication.resize(nPairs);
+    double cutoffMax = 0;
+    for (std::size_t k = 0; k < nPairs; ++k) {
+        lubrication[k] = laws[k].lubrication;
+        if (laws[k].lubrication.on) {
+            lubricationAny = true;
+            cutoffMax = std::max(cutoffMax, laws[k].lubrication.cutoff);
+        }
+    }
+    listReach = cfg.neighbourSkin + cutoffMax;  // (exactly the skin without lubrication)
     rollingHistory = pairRollingKind == detail::RollingKind::epsd;
     for (const auto& pw : planes) rollingHistory |= pw.rollingKind == detail::RollingKind::epsd;
     resizeStore(0);
@@ -407,6 +421,7 @@ void World::Impl::computeForces(double weight) {
     }
     pairForces();
     wallForces();
+    if (lubricationAny) lubricationForces();
     if (external) external->addForces(p, time, cfg.dt, weight, p.force, p.torque);
     forcesValid = true;
 }
@@ -527,7 +542,7 @@ void World::Impl::buildCells() {
     const double rmax = n > 0 ? p.radius.maxCoeff() : 0.0;
     listRadiusMax = rmax;
     const Vec3 L = cfg.domainMax - cfg.domainMin;
-    double h = 2.0 * rmax + cfg.neighbourSkin;
+    double h = 2.0 * rmax + listReach;
     const double maxCells = 8.0 * static_cast<double>(n) + 4096.0;
     Eigen::Vector3i dims;
     for (;;) {
@@ -607,7 +622,7 @@ void World::Impl::buildNeighbourList() {
     pairStart.resize(static_cast<std::size_t>(n) + 1);
     wallPairs.clear();
 
-    const double skin = cfg.neighbourSkin;
+    const double skin = listReach;  // the skin, plus the lubrication cut-off where there is one
     const double* X = p.x.data();
     const double* R = p.radius.data();
     const Eigen::Vector3i dims = cellDims;
@@ -725,6 +740,8 @@ std::vector<ContactTimeReport> World::contactTimes() const {
             r.restitutionDry = law.restitution(c);
             r.stableStep = law.stableStep(c);
         });
+        // the squeeze film's dashpot has its own explicit limit (infinite without lubrication)
+        r.stableStep = std::min(r.stableStep, m.law(a, b).lubrication.stableStep(c));
         r.stepsPerContact = r.tContact / m.cfg.dt;
     };
     // a material without particles has nothing to report: NaN, without any comparison or min

@@ -70,6 +70,13 @@ struct World::Impl {
     bool rollingHistory = false;
     std::vector<RollingHistory> pairRolling, pairRollingOld, wallRolling, wallRollingOld;
     std::vector<PlaneWall> planes;
+    // squeeze-film lubrication (laws/Lubrication.hpp): per material pair (nMaterials x
+    // nMaterials, a copy of laws[].lubrication for the kernel); its pass runs only if some pair has it
+    std::vector<detail::Lubrication> lubrication;
+    bool lubricationAny = false;
+    // how far the neighbour list reaches beyond touching: the skin, plus the largest
+    // lubrication cut-off (so that every pair within h_co is listed until the next rebuild)
+    double listReach = 0;
 
     // Verlet half list in CSR form: entries of particle i are pairs[pairStart[i] .. pairStart[i+1]).
     std::vector<std::int32_t> pairStart, pairStartOld;
@@ -126,6 +133,7 @@ struct World::Impl {
     void computeForces(double weight);
     void pairForces();
     void wallForces();
+    void lubricationForces();  // LubricationForces.cpp
     template <class Law, detail::RollingKind K>
     void pairScan();
     template <class Law, detail::RollingKind K>

@@ -45,6 +45,9 @@ struct MaterialConfig {
 // or "epsd", coefficients rollingFriction (mu_r) and, for epsd, rollingStiffnessFactor (2.25),
 // rollingDamping (0). The particle-particle pairs of a scene use one law and one rolling kind,
 // as do the pairs with the walls of one material (the contact kernels run one per call).
+// `lubrication` (off by default): the squeeze-film force -6 pi mu R*^2 v_n/max(h, h_r) of a
+// liquid beside any law (doc/dem.md section 1.10), for gaps h < h_co; coefficients
+// lubricationCutoff h_co [m], lubricationRoughness h_r [m], viscosity mu = fluidViscosity.
 struct ContactConfig {
     int materialA = -1;           // index into WorldConfig::materials
     int materialB = -1;           // index into WorldConfig::materials (the wall's material for walls)
@@ -59,10 +62,12 @@ struct ContactConfig {
     std::string damping = "dry";  // "dry": constant eta; "liquid": e = e_dry (1 - St_c/St)
     // liquid model only
     double stokesCritical = 10;   // St_c: no rebound below it
-    double fluidViscosity = 0;    // mu [Pa s], > 0 for the liquid model
+    double fluidViscosity = 0;    // mu [Pa s], > 0 for the liquid model and for lubrication
     double fluidDensity = 0;      // rho_f [kg/m3]; not used by St = m v/(6 pi mu r^2), kept for reports
     bool binaryStokes = false;    // St from the reduced mass and radius (= 2x the single St for equal spheres)
     double restitutionDry = -1;   // e_dry of the liquid law; < 0: the restitution of the dry dashpot dampingN
+    // squeeze-film lubrication (any law; also reads fluidViscosity)
+    bool lubrication = false;
 };
 
 struct WallConfig {
