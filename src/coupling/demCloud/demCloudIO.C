@@ -115,14 +115,15 @@ void Foam::demCloud::initialiseParticles()
             << endl;
     }
 
+    const bool oneSize =
+        ins.distribution.kind == dem::SizeDistribution::Kind::fixed;
     try
     {
-        dem::insertRandom
+        dem::insertDistribution
         (
             *world_,
             ins.number,
-            0.5*ins.diameter,
-            ins.materialIndex,
+            ins.distribution,
             dem::Vec3(ins.min.x(), ins.min.y(), ins.min.z()),
             dem::Vec3(ins.max.x(), ins.max.y(), ins.max.z()),
             std::uint64_t(ins.seed)
@@ -132,7 +133,8 @@ void Foam::demCloud::initialiseParticles()
     {
         FatalIOErrorInFunction(*particlesDict)
             << "demProperties: particles.insertion: " << err.what() << nl
-            << "    (" << ins.number << " particles of diameter "
+            << "    (" << ins.number << " particles of "
+            << (oneSize ? "diameter " : "diameters up to ")
             << ins.diameter << " in [" << ins.min << ", " << ins.max
             << "]: enlarge the region or insert fewer)"
             << exit(FatalIOError);
@@ -140,9 +142,24 @@ void Foam::demCloud::initialiseParticles()
 
     world_->setTime(time_.value());
 
-    Info<< "Inserted " << size() << " particles of diameter "
-        << ins.diameter << " (" << ins.material << ") at random in ["
-        << ins.min << ", " << ins.max << "], seed " << ins.seed << endl;
+    const dem::ParticleStore& p = particles();
+    scalar dMin = GREAT, dMax = 0;
+    for (label i = 0; i < p.size(); ++i)
+    {
+        dMin = min(dMin, 2*p.radius[i]);
+        dMax = max(dMax, 2*p.radius[i]);
+    }
+    Info<< "Inserted " << size() << " particles of diameter ";
+    if (oneSize)
+    {
+        Info<< ins.diameter << " (" << ins.material << ")";
+    }
+    else
+    {
+        Info<< dMin << " .. " << dMax << " (a size distribution)";
+    }
+    Info<< " at random in [" << ins.min << ", " << ins.max << "], seed "
+        << ins.seed << endl;
 }
 
 
@@ -286,6 +303,7 @@ bool Foam::demCloud::write() const
                 << err.what() << exit(FatalError);
         }
     }
+
 
     return true;
 }

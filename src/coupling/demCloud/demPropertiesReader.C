@@ -6,113 +6,13 @@
 #include "IOdictionary.H"
 #include "dimensionedScalar.H"
 #include "wordRes.H"
+#include "demPropertiesReaderTools.H"
 
 #include <set>
 #include <vector>
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+using namespace demReaderTools;
 
-namespace
-{
-
-// Message parts are std::string, written with c_str(): an OpenFOAM
-// Ostream would quote a Foam::string
-std::string scoped(const std::string& scope, const std::string& key)
-{
-    return scope.empty() ? key : scope + '.' + key;
-}
-
-std::string str(const Foam::scalar x)
-{
-    Foam::OStringStream os;
-    os.precision(10);
-    os << x;
-    return os.str();
-}
-
-// A sub-dictionary that must be there
-const Foam::dictionary& subDict
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key,
-    const std::string& scope
-)
-{
-    const Foam::entry* e = dict.findEntry(key, Foam::keyType::LITERAL);
-    if (!e)
-    {
-        FatalIOErrorInFunction(dict)
-            << "demProperties: missing entry " << scoped(scope, key).c_str()
-            << " (a dictionary)" << Foam::exit(Foam::FatalIOError);
-    }
-    if (!e->isDict())
-    {
-        FatalIOErrorInFunction(dict)
-            << "demProperties: " << scoped(scope, key).c_str()
-            << " must be a dictionary { ... }" << Foam::exit(Foam::FatalIOError);
-    }
-    return e->dict();
-}
-
-Foam::vector getVector
-(
-    const Foam::dictionary& dict,
-    const Foam::word& key
-)
-{
-    return dict.get<Foam::vector>(key, Foam::keyType::LITERAL);
-}
-
-// A typo must not silently give a default: every entry must be known
-void checkKeys
-(
-    const Foam::dictionary& dict,
-    const std::string& scope,
-    const std::vector<const char*>& known,
-    const bool warnOnly = false
-)
-{
-    for (const Foam::entry& e : dict)
-    {
-        const Foam::word& key = e.keyword();
-        bool found = false;
-        for (const char* k : known)
-        {
-            found = found || key == k;
-        }
-        if (!found)
-        {
-            std::string list;
-            for (const char* k : known)
-            {
-                if (std::string(k) != "FoamFile")
-                {
-                    list += std::string(list.empty() ? "" : " ") + k;
-                }
-            }
-            if (warnOnly)
-            {
-                // Top level: may hold the user's $variables
-                WarningInFunction
-                    << "demProperties: " << scoped(scope, key).c_str()
-                    << ": not a demProperties entry (ignored; the entries "
-                    << "are " << list.c_str() << ")" << Foam::endl;
-                continue;
-            }
-            FatalIOErrorInFunction(dict)
-                << "demProperties: " << scoped(scope, key).c_str()
-                << ": unknown entry; valid here: " << list.c_str()
-                << Foam::exit(Foam::FatalIOError);
-        }
-    }
-}
-
-dem::Vec3 toDem(const Foam::vector& v)
-{
-    return dem::Vec3(v.x(), v.y(), v.z());
-}
-
-} // End anonymous namespace
 
 
 // * * * * * * * * * * * * * * Checked look-ups * * * * * * * * * * * * * * //
@@ -692,84 +592,6 @@ dem::WorldConfig Foam::demPropertiesReader::read
     }
 
     return cfg;
-}
-
-
-Foam::demPropertiesReader::insertion
-Foam::demPropertiesReader::readInsertion
-(
-    const dictionary& dict,
-    const dem::WorldConfig& cfg
-)
-{
-    const dictionary& particles = subDict(dict, "particles", "");
-    checkKeys(particles, "particles", {"insertion"});
-    const dictionary& d = subDict(particles, "insertion", "particles");
-    checkKeys
-    (
-        d, "particles.insertion",
-        {"number", "diameter", "material", "min", "max", "seed", "allowAtRestart"}
-    );
-    const std::string scope("particles.insertion");
-
-    insertion ins;
-
-    ins.number = d.get<label>("number", keyType::LITERAL);
-    if (ins.number < 0)
-    {
-        refuse(d, scope, "number", Foam::name(ins.number), "must be >= 0");
-    }
-    ins.diameter = getPositive(d, "diameter", scope);
-    ins.material = d.get<word>("material", keyType::LITERAL);
-    ins.min = getVector(d, "min");
-    ins.max = getVector(d, "max");
-    ins.seed = d.getOrDefault<label>("seed", 1, keyType::LITERAL);
-    ins.allowAtRestart =
-        d.getOrDefault<bool>("allowAtRestart", false, keyType::LITERAL);
-
-    ins.materialIndex = materialIndex(cfg, d, scope, "material", ins.material);
-    if (!(cfg.materials[ins.materialIndex].density > 0))
-    {
-        refuse
-        (
-            d, scope, "material", ins.material,
-            "particles need a material with a density "
-            "(materials." + ins.material + ".density)"
-        );
-    }
-
-    for (direction i = 0; i < vector::nComponents; ++i)
-    {
-        if (!(ins.max[i] - ins.min[i] >= ins.diameter))
-        {
-            OStringStream os;
-            os << ins.max << " (min " << ins.min << ")";
-            refuse
-            (
-                d, scope, "max", os.str(),
-                "the region must be at least one diameter ("
-              + str(ins.diameter) + ") wide in every direction"
-            );
-        }
-        if
-        (
-            ins.min[i] < cfg.domainMin[i] - SMALL
-         || ins.max[i] > cfg.domainMax[i] + SMALL
-        )
-        {
-            OStringStream os;
-            os << "[" << ins.min << ", " << ins.max << "]";
-            OStringStream dom;
-            dom << "must lie inside the domain ["
-                << vector(cfg.domainMin[0], cfg.domainMin[1], cfg.domainMin[2])
-                << ", "
-                << vector(cfg.domainMax[0], cfg.domainMax[1], cfg.domainMax[2])
-                << "]";
-            refuse(d, scope, "min/max", os.str(), dom.str());
-        }
-    }
-
-    return ins;
 }
 
 

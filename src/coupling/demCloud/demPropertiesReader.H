@@ -53,6 +53,7 @@ SourceFiles
 #include "Time.H"
 
 #include "dem/Config.hpp"
+#include "dem/Insertion.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -71,7 +72,11 @@ public:
     struct insertion
     {
         label number = 0;
+        //- the fixed diameter, or the distribution's largest
         scalar diameter = 0;
+        //- the sizes (and materials) to insert: fixed unless the entry
+        //  has a distribution { } (doc/dem.md section 1.11)
+        dem::SizeDistribution distribution;
         word material;
         int materialIndex = -1;
         point min = Zero;
@@ -113,6 +118,16 @@ public:
         (
             const dictionary& dict,
             const dem::WorldConfig& cfg
+        );
+
+        //- The distribution { } of a particles.insertion entry; the
+        //  insertion's material for the kinds with one material
+        static dem::SizeDistribution readSizeDistribution
+        (
+            const dictionary& insertionDict,
+            const std::string& insertionScope,
+            const dem::WorldConfig& cfg,
+            int materialIndex
         );
 
         //- nu*rho and rho from constant/transportProperties (FatalIOError

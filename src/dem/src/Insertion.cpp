@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <vector>
 
 namespace dem {
 
 namespace {
+
+constexpr double pi = 3.14159265358979323846;
 
 // splitmix64: small, fast and identical on every platform (std distributions are not).
 struct Random {
@@ -21,7 +24,19 @@ struct Random {
         return z ^ (z >> 31);
     }
     double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
+    // standard normal (Box-Muller, one of the pair; 1 - u in (0, 1] keeps the log finite)
+    double normal() {
+        const double u1 = 1.0 - uniform(), u2 = uniform();
+        return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * pi * u2);
+    }
 };
+
+// The sizes' own stream, apart from the positions' (Random{seed}, as insertRandom always had):
+// a fixed size draws nothing, so its positions do not depend on the distribution code.
+std::uint64_t sizeStreamSeed(std::uint64_t seed) {
+    Random r{seed ^ 0x6a09e667f3bcc909ull};
+    return r.next();
+}
 
 std::string fmt(const Vec3& v) {
     std::ostringstream s;
@@ -29,34 +44,273 @@ std::string fmt(const Vec3& v) {
     return s.str();
 }
 
+std::string fmt(double v) {
+    std::ostringstream s;
+    s.precision(10);
+    s << v;
+    return s.str();
+}
+
+[[noreturn]] void refuse(const std::string& field, double value, const std::string& what) {
+    throw ConfigError("distribution." + field + " = " + fmt(value) + ": " + what);
+}
+
+double normalCdf(double z) { return 0.5 * std::erfc(-z / std::sqrt(2.0)); }
+
+// Checks the cut-offs [dMin, dMax] of a normal of ln d (log) or d and that they keep enough.
+void checkCutOffs(double dMin, double dMax, double centre, double spread, bool log) {
+    if (!(dMin > 0) || !std::isfinite(dMin)) refuse("min", dMin, "must be > 0 and finite");
+    if (!(dMax > dMin) || !std::isfinite(dMax)) refuse("max", dMax, "must be > min and finite");
+    const double a = log ? std::log(dMin) : dMin, b = log ? std::log(dMax) : dMax;
+    const double kept = normalCdf((b - centre) / spread) - normalCdf((a - centre) / spread);
+    if (!(kept >= 1e-3))
+        throw ConfigError("distribution.min/max = " + fmt(dMin) + " " + fmt(dMax) + ": keep only " +
+                          fmt(kept) + " of the distribution (must keep >= 1e-3: widen them)");
+}
+
 }  // namespace
 
-Eigen::Index insertRandom(World& world, Eigen::Index n, double radius, int material,
-                          const Vec3& regionMin, const Vec3& regionMax, std::uint64_t seed,
-                          int maxAttemptsPerParticle) {
-    if (n < 0) throw InsertionError("insertRandom: number = " + std::to_string(n) + ": must be >= 0");
-    if (!(radius > 0)) throw InsertionError("insertRandom: radius must be > 0");
-    Vec3 lo, span;
-    for (int a = 0; a < 3; ++a) {
-        lo[a] = regionMin[a] + radius;
-        span[a] = regionMax[a] - regionMin[a] - 2 * radius;
-        // an axis exactly one diameter wide (a one-particle slab) gets the centre value
-        if (std::abs(span[a]) <= 1e-12 * std::max(1.0, std::abs(regionMax[a] - regionMin[a]))) {
-            lo[a] = 0.5 * (regionMin[a] + regionMax[a]);
-            span[a] = 0;
-        } else if (span[a] < 0) {
-            throw InsertionError("insertRandom: region min " + fmt(regionMin) + " max " +
-                                 fmt(regionMax) + " is thinner than one diameter " +
-                                 std::to_string(2 * radius) + " along axis " + std::to_string(a));
+SizeDistribution SizeDistribution::fixedSize(double diameter, int material) {
+    SizeDistribution d;
+    d.kind = Kind::fixed;
+    d.diameter = diameter;
+    d.material = material;
+    return d;
+}
+
+SizeDistribution SizeDistribution::uniform(double dMin, double dMax, int material) {
+    SizeDistribution d;
+    d.kind = Kind::uniform;
+    d.dMin = dMin;
+    d.dMax = dMax;
+    d.material = material;
+    return d;
+}
+
+SizeDistribution SizeDistribution::normal(double mean, double sd, double dMin, double dMax,
+                                          int material) {
+    SizeDistribution d;
+    d.kind = Kind::normal;
+    d.mean = mean;
+    d.sd = sd;
+    d.dMin = dMin;
+    d.dMax = dMax;
+    d.material = material;
+    return d;
+}
+
+SizeDistribution SizeDistribution::logNormal(double median, double sigma, double dMin, double dMax,
+                                             int material) {
+    SizeDistribution d;
+    d.kind = Kind::logNormal;
+    d.median = median;
+    d.sigma = sigma;
+    d.dMin = dMin;
+    d.dMax = dMax;
+    d.material = material;
+    return d;
+}
+
+SizeDistribution SizeDistribution::discrete(std::vector<Entry> entries, Basis basis) {
+    SizeDistribution d;
+    d.kind = Kind::discrete;
+    d.entries = std::move(entries);
+    d.basis = basis;
+    return d;
+}
+
+void SizeDistribution::validate(const std::vector<MaterialConfig>& materials) const {
+    auto checkMaterial = [&](int m, const std::string& field) {
+        if (m < 0 || m >= static_cast<int>(materials.size()))
+            throw ConfigError("distribution." + field + " = " + std::to_string(m) + ": no such material");
+        if (!(materials[static_cast<std::size_t>(m)].density > 0))
+            throw ConfigError("distribution." + field + " = " + materials[static_cast<std::size_t>(m)].name +
+                              ": particles need a material with a density > 0");
+    };
+    switch (kind) {
+    case Kind::fixed:
+        if (!(diameter > 0) || !std::isfinite(diameter)) refuse("diameter", diameter, "must be > 0 and finite");
+        checkMaterial(material, "material");
+        return;
+    case Kind::uniform:
+        if (!(dMin > 0) || !std::isfinite(dMin)) refuse("min", dMin, "must be > 0 and finite");
+        if (!(dMax > dMin) || !std::isfinite(dMax)) refuse("max", dMax, "must be > min and finite");
+        checkMaterial(material, "material");
+        return;
+    case Kind::normal:
+        if (!(sd > 0) || !std::isfinite(sd)) refuse("sd", sd, "must be > 0 and finite");
+        if (!std::isfinite(mean)) refuse("mean", mean, "must be finite");
+        checkCutOffs(dMin, dMax, mean, sd, false);
+        checkMaterial(material, "material");
+        return;
+    case Kind::logNormal:
+        if (!(median > 0) || !std::isfinite(median)) refuse("median", median, "must be > 0 and finite");
+        if (!(sigma > 0) || !std::isfinite(sigma)) refuse("sigma", sigma, "must be > 0 and finite");
+        checkCutOffs(dMin, dMax, std::log(median), sigma, true);
+        checkMaterial(material, "material");
+        return;
+    case Kind::discrete: {
+        if (entries.empty()) throw ConfigError("distribution.sizes: empty: give at least one size");
+        double sum = 0;
+        for (std::size_t k = 0; k < entries.size(); ++k) {
+            const std::string e = "sizes[" + std::to_string(k) + "].";
+            const Entry& en = entries[k];
+            if (!(en.diameter > 0) || !std::isfinite(en.diameter))
+                refuse(e + "diameter", en.diameter, "must be > 0 and finite");
+            if (!(en.fraction >= 0) || !std::isfinite(en.fraction))
+                refuse(e + "fraction", en.fraction, "must be >= 0 and finite");
+            checkMaterial(en.material, e + "material");
+            sum += en.fraction;
         }
+        if (!(sum > 0)) throw ConfigError("distribution.sizes: the fractions sum to 0: give some > 0");
+        return;
     }
+    }
+}
+
+double SizeDistribution::largestDiameter() const {
+    switch (kind) {
+    case Kind::fixed: return diameter;
+    case Kind::discrete: {
+        double d = 0;
+        for (const Entry& e : entries) d = std::max(d, e.diameter);
+        return d;
+    }
+    default: return dMax;
+    }
+}
+
+std::vector<double> SizeDistribution::numberFractions(const std::vector<MaterialConfig>& materials) const {
+    std::vector<double> f;
+    double sum = 0;
+    for (const Entry& e : entries) {
+        double w = e.fraction;
+        // mass w per particle mass rho pi/6 d^3 (pi/6 cancels in the normalisation)
+        if (basis == Basis::mass)
+            w /= materials[static_cast<std::size_t>(e.material)].density * e.diameter * e.diameter * e.diameter;
+        f.push_back(w);
+        sum += w;
+    }
+    for (double& w : f) w /= sum;
+    return f;
+}
+
+std::vector<DrawnSize> drawSizes(const SizeDistribution& dist, Eigen::Index n, std::uint64_t seed,
+                                 const std::vector<MaterialConfig>& materials) {
+    using Kind = SizeDistribution::Kind;
+    dist.validate(materials);
+    if (n < 0) throw InsertionError("number = " + std::to_string(n) + ": must be >= 0");
+    std::vector<DrawnSize> out;
+    out.reserve(static_cast<std::size_t>(n));
+    Random rng{sizeStreamSeed(seed)};
+    // rejection from the untruncated law (validate ensured it accepts >= 1e-3 of the draws)
+    auto truncated = [&](auto draw) {
+        for (;;) {
+            const double d = draw();
+            if (d >= dist.dMin && d <= dist.dMax) return d;
+        }
+    };
+    switch (dist.kind) {
+    case Kind::fixed:
+        out.assign(static_cast<std::size_t>(n), DrawnSize{dist.diameter, dist.material});
+        break;
+    case Kind::uniform:
+        for (Eigen::Index i = 0; i < n; ++i)
+            out.push_back({dist.dMin + (dist.dMax - dist.dMin) * rng.uniform(), dist.material});
+        break;
+    case Kind::normal:
+        for (Eigen::Index i = 0; i < n; ++i)
+            out.push_back({truncated([&] { return dist.mean + dist.sd * rng.normal(); }), dist.material});
+        break;
+    case Kind::logNormal: {
+        const double mu = std::log(dist.median);
+        for (Eigen::Index i = 0; i < n; ++i)
+            out.push_back({truncated([&] { return std::exp(mu + dist.sigma * rng.normal()); }), dist.material});
+        break;
+    }
+    case Kind::discrete: {
+        // counts by largest remainder: floor(n f_k), then one more for the largest remainders
+        // (ties to the first entry)
+        const std::vector<double> f = dist.numberFractions(materials);
+        const std::size_t m = f.size();
+        std::vector<Eigen::Index> count(m);
+        std::vector<std::size_t> order(m);
+        Eigen::Index assigned = 0;
+        for (std::size_t k = 0; k < m; ++k) {
+            count[k] = static_cast<Eigen::Index>(std::floor(static_cast<double>(n) * f[k]));
+            assigned += count[k];
+            order[k] = k;
+        }
+        auto remainder = [&](std::size_t k) { return static_cast<double>(n) * f[k] - static_cast<double>(count[k]); };
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::size_t a, std::size_t b) { return remainder(a) > remainder(b); });
+        for (std::size_t j = 0; assigned < n; j = (j + 1) % m, ++assigned) ++count[order[j]];
+        for (std::size_t k = 0; k < m; ++k)
+            out.insert(out.end(), static_cast<std::size_t>(count[k]),
+                       DrawnSize{dist.entries[k].diameter, dist.entries[k].material});
+        break;
+    }
+    }
+    std::stable_sort(out.begin(), out.end(),
+                     [](const DrawnSize& a, const DrawnSize& b) { return a.diameter > b.diameter; });
+    return out;
+}
+
+namespace {
+
+// sizes: largest first; rMax >= their largest radius (the region must be at least 2 rMax wide)
+Eigen::Index insertSizes(World& world, const std::vector<DrawnSize>& sizes, double rMax,
+                         const Vec3& regionMin, const Vec3& regionMax, std::uint64_t seed,
+                         int maxAttemptsPerParticle, const std::string& who, const std::string& what) {
+    const Eigen::Index n = static_cast<Eigen::Index>(sizes.size());
+
+    // Centres of a sphere of radius r: [lo, lo + span] per axis; an axis exactly one diameter
+    // wide (a one-particle slab) gets the centre value.
+    auto centreRange = [&](double r, Vec3& lo, Vec3& span) {
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = regionMin[a] + r;
+            span[a] = regionMax[a] - regionMin[a] - 2 * r;
+            if (std::abs(span[a]) <= 1e-12 * std::max(1.0, std::abs(regionMax[a] - regionMin[a]))) {
+                lo[a] = 0.5 * (regionMin[a] + regionMax[a]);
+                span[a] = 0;
+            } else if (span[a] < 0) {
+                throw InsertionError(who + ": region min " + fmt(regionMin) + " max " + fmt(regionMax) +
+                                     " is thinner than one diameter " + std::to_string(2 * r) +
+                                     " along axis " + std::to_string(a));
+            }
+        }
+    };
+    Vec3 lo, span;
+    centreRange(rMax, lo, span);
+
+    // Planes the spheres must not cross: the world's walls and the faces of its domain box,
+    // as (inward unit normal, offset); touching within `touch` (rounding, of the order of the
+    // coordinates' last digits; the slab's centre value) is not an overlap.
+    const WorldConfig& cfg = world.config();
+    std::vector<std::pair<Vec3, double>> planes;
+    for (const WallConfig& w : cfg.walls) {
+        const Vec3 nrm = w.normal / w.normal.norm();  // as World normalises it
+        planes.emplace_back(nrm, nrm.dot(w.point));
+    }
+    for (int a = 0; a < 3; ++a) {
+        planes.emplace_back(Vec3::Unit(a), cfg.domainMin[a]);
+        planes.emplace_back(-Vec3::Unit(a), -cfg.domainMax[a]);
+    }
+    const double touch =
+        1e-12 * std::max({1.0, regionMin.cwiseAbs().maxCoeff(), regionMax.cwiseAbs().maxCoeff()});
+    auto crossesAPlane = [&](const Vec3& x, double r) {
+        for (const auto& pl : planes)
+            if (pl.first.dot(x) - pl.second < r - touch) return true;
+        return false;
+    };
+
     const ParticleStore& p = world.particles();
     double rExisting = 0;
     for (Eigen::Index i = 0; i < p.size(); ++i) rExisting = std::max(rExisting, p.radius[i]);
 
-    // Hash grid over the region (expanded by the largest radius) with cells >= the largest
-    // contact distance, holding existing particles near the region and the new ones.
-    const double reach = radius + std::max(radius, rExisting);
+    // Hash grid over the region (expanded by the largest contact distance) with cells >= it,
+    // holding existing particles near the region and the new ones.
+    const double reach = rMax + std::max(rMax, rExisting);
     const Vec3 gMin = regionMin.array() - reach, gMax = regionMax.array() + reach;
     double h = reach;
     Eigen::Vector3i dims;
@@ -92,7 +346,7 @@ Eigen::Index insertRandom(World& world, Eigen::Index n, double radius, int mater
         if ((x.array() >= gMin.array()).all() && (x.array() <= gMax.array()).all())
             insertInGrid(x, p.radius[i]);
     }
-    auto overlaps = [&](const Vec3& x) {
+    auto overlaps = [&](const Vec3& x, double radius) {
         int c[3];
         cellOf(x, c);
         for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, dims[2] - 1); ++z)
@@ -112,25 +366,69 @@ Eigen::Index insertRandom(World& world, Eigen::Index n, double radius, int mater
     seeds.reserve(static_cast<std::size_t>(n));
     const long long maxAttempts = static_cast<long long>(maxAttemptsPerParticle) * std::max<Eigen::Index>(n, 1);
     long long attempts = 0;
+    double rangeRadius = rMax;  // the radius lo, span are for
     while (static_cast<Eigen::Index>(seeds.size()) < n && attempts < maxAttempts) {
+        const DrawnSize& s = sizes[seeds.size()];
+        const double radius = 0.5 * s.diameter;
+        if (radius != rangeRadius) {
+            centreRange(radius, lo, span);
+            rangeRadius = radius;
+        }
         ++attempts;
         Vec3 x;
         for (int a = 0; a < 3; ++a) x[a] = lo[a] + span[a] * rng.uniform();
-        if (overlaps(x)) continue;
+        if (overlaps(x, radius) || crossesAPlane(x, radius)) continue;
         insertInGrid(x, radius);
-        ParticleSeed s;
-        s.x = x;
-        s.radius = radius;
-        s.material = material;
-        seeds.push_back(s);
+        ParticleSeed ps;
+        ps.x = x;
+        ps.radius = radius;
+        ps.material = s.material;
+        seeds.push_back(ps);
     }
     if (static_cast<Eigen::Index>(seeds.size()) < n)
-        throw InsertionError("insertRandom: placed only " + std::to_string(seeds.size()) + " of " +
-                             std::to_string(n) + " particles of radius " + std::to_string(radius) +
-                             " in the region min " + fmt(regionMin) + " max " + fmt(regionMax) +
-                             " after " + std::to_string(attempts) +
-                             " attempts: the region is too full for random insertion");
+        throw InsertionError(who + ": only " + std::to_string(seeds.size()) + " of " + std::to_string(n) +
+                             " particles (" + what + ") fitted in the region min " + fmt(regionMin) +
+                             " max " + fmt(regionMax) + " after " + std::to_string(attempts) +
+                             " attempts: the region is too full for random insertion (inside the"
+                             " walls and the domain box): enlarge the region or insert fewer");
     return world.addParticles(seeds);
+}
+
+std::string describe(const SizeDistribution& d) {
+    using Kind = SizeDistribution::Kind;
+    switch (d.kind) {
+    case Kind::fixed: return "diameter " + fmt(d.diameter);
+    case Kind::uniform: return "uniform diameters " + fmt(d.dMin) + " to " + fmt(d.dMax);
+    case Kind::normal: return "normal diameters, mean " + fmt(d.mean) + ", sd " + fmt(d.sd) + ", " +
+                              fmt(d.dMin) + " to " + fmt(d.dMax);
+    case Kind::logNormal: return "log-normal diameters, median " + fmt(d.median) + ", sigma " +
+                                 fmt(d.sigma) + ", " + fmt(d.dMin) + " to " + fmt(d.dMax);
+    case Kind::discrete: return std::to_string(d.entries.size()) + " discrete diameters up to " +
+                                fmt(d.largestDiameter());
+    }
+    return "";
+}
+
+}  // namespace
+
+Eigen::Index insertDistribution(World& world, Eigen::Index n, const SizeDistribution& dist,
+                                const Vec3& regionMin, const Vec3& regionMax, std::uint64_t seed,
+                                int maxAttemptsPerParticle) {
+    if (n < 0) throw InsertionError("insertDistribution: number = " + std::to_string(n) + ": must be >= 0");
+    const std::vector<DrawnSize> sizes = drawSizes(dist, n, seed, world.config().materials);
+    return insertSizes(world, sizes, 0.5 * dist.largestDiameter(), regionMin, regionMax, seed,
+                       maxAttemptsPerParticle, "insertDistribution", describe(dist) + ", the largest first");
+}
+
+Eigen::Index insertRandom(World& world, Eigen::Index n, double radius, int material,
+                          const Vec3& regionMin, const Vec3& regionMax, std::uint64_t seed,
+                          int maxAttemptsPerParticle) {
+    if (n < 0) throw InsertionError("insertRandom: number = " + std::to_string(n) + ": must be >= 0");
+    if (!(radius > 0)) throw InsertionError("insertRandom: radius must be > 0");
+    // the material is checked by addParticles (ParticleError / ConfigError), as it always was
+    const std::vector<DrawnSize> sizes(static_cast<std::size_t>(n), DrawnSize{2 * radius, material});
+    return insertSizes(world, sizes, radius, regionMin, regionMax, seed, maxAttemptsPerParticle,
+                       "insertRandom", "radius " + fmt(radius));
 }
 
 }  // namespace dem

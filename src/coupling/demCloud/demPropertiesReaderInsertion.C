@@ -1,0 +1,272 @@
+/*---------------------------------------------------------------------------*\
+  ccdmFoam: CFD-DEM for liquid-particle flows, on OpenFOAM v1912
+-------------------------------------------------------------------------------
+Description
+    demPropertiesReader: the particles.insertion entry, one size or a size
+    distribution (doc/dem.md section 1.11):
+
+        particles { insertion {
+            number 1000; material glass; min (0 0 0); max (0.2 0.4 0.005);
+            diameter 5e-3;                  // one size, or:
+            distribution { type logNormal; median 3e-3; sigma 0.2; min 2e-3; max 5e-3; }
+            //   normal: mean sd min max;  uniform: min max;  fixed: diameter
+            //   discrete: fractions number|mass; sizes { fine { diameter 2e-3;
+            //             fraction 0.4; material glass; } ... }
+            seed 1;
+        } }
+
+\*---------------------------------------------------------------------------*/
+
+#include "demPropertiesReader.H"
+#include "demPropertiesReaderTools.H"
+
+using namespace demReaderTools;
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// The DEM's own check of the distribution (ConfigError naming
+// distribution.<field>) as an IO error naming the insertion entry
+void validateDistribution
+(
+    const dem::SizeDistribution& dist,
+    const dem::WorldConfig& cfg,
+    const Foam::dictionary& d,
+    const std::string& scope
+)
+{
+    try
+    {
+        dist.validate(cfg.materials);
+    }
+    catch (const dem::ConfigError& err)
+    {
+        FatalIOErrorInFunction(d)
+            << "demProperties: " << scope.c_str() << "." << err.what()
+            << Foam::exit(Foam::FatalIOError);
+    }
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * Sections  * * * * * * * * * * * * * * * //
+
+dem::SizeDistribution Foam::demPropertiesReader::readSizeDistribution
+(
+    const dictionary& insertionDict,
+    const std::string& insertionScope,
+    const dem::WorldConfig& cfg,
+    const int materialIndex
+)
+{
+    const dictionary& d = subDict(insertionDict, "distribution", insertionScope);
+    const std::string scope(insertionScope + ".distribution");
+    const word type = d.get<word>("type", keyType::LITERAL);
+
+    dem::SizeDistribution dist;
+    if (type == "fixed")
+    {
+        checkKeys(d, scope, {"type", "diameter"});
+        dist = dem::SizeDistribution::fixedSize
+        (
+            getPositive(d, "diameter", scope), materialIndex
+        );
+    }
+    else if (type == "uniform")
+    {
+        checkKeys(d, scope, {"type", "min", "max"});
+        dist = dem::SizeDistribution::uniform
+        (
+            getPositive(d, "min", scope), getPositive(d, "max", scope),
+            materialIndex
+        );
+    }
+    else if (type == "normal")
+    {
+        checkKeys(d, scope, {"type", "mean", "sd", "min", "max"});
+        dist = dem::SizeDistribution::normal
+        (
+            getPositive(d, "mean", scope), getPositive(d, "sd", scope),
+            getPositive(d, "min", scope), getPositive(d, "max", scope),
+            materialIndex
+        );
+    }
+    else if (type == "logNormal")
+    {
+        checkKeys(d, scope, {"type", "median", "sigma", "min", "max"});
+        dist = dem::SizeDistribution::logNormal
+        (
+            getPositive(d, "median", scope), getPositive(d, "sigma", scope),
+            getPositive(d, "min", scope), getPositive(d, "max", scope),
+            materialIndex
+        );
+    }
+    else if (type == "discrete")
+    {
+        checkKeys(d, scope, {"type", "fractions", "sizes"});
+        const word basis =
+            d.getOrDefault<word>("fractions", "number", keyType::LITERAL);
+        if (basis != "number" && basis != "mass")
+        {
+            refuse(d, scope, "fractions", basis, "must be number or mass");
+        }
+        const dictionary& sizes = subDict(d, "sizes", scope);
+        std::vector<dem::SizeDistribution::Entry> entries;
+        for (const entry& e : sizes)
+        {
+            if (!e.isDict())
+            {
+                refuse
+                (
+                    sizes, scope + ".sizes", e.keyword(), "(not a dictionary)",
+                    "each size is a dictionary { diameter; fraction; [material;] }"
+                );
+            }
+            const dictionary& s = e.dict();
+            const std::string sScope(scope + ".sizes." + e.keyword());
+            checkKeys(s, sScope, {"diameter", "fraction", "material"});
+            dem::SizeDistribution::Entry entry;
+            entry.diameter = getPositive(s, "diameter", sScope);
+            entry.fraction = getPositive(s, "fraction", sScope);
+            entry.material =
+                s.found("material", keyType::LITERAL)
+              ? demPropertiesReader::materialIndex
+                (
+                    cfg, s, sScope, "material",
+                    s.get<word>("material", keyType::LITERAL)
+                )
+              : materialIndex;
+            entries.push_back(entry);
+        }
+        if (entries.empty())
+        {
+            refuse(d, scope, "sizes", "{ }", "list at least one size");
+        }
+        dist = dem::SizeDistribution::discrete
+        (
+            entries,
+            basis == "mass"
+          ? dem::SizeDistribution::Basis::mass
+          : dem::SizeDistribution::Basis::number
+        );
+    }
+    else
+    {
+        refuse
+        (
+            d, scope, "type", type,
+            "must be fixed, uniform, normal, logNormal or discrete"
+        );
+    }
+
+    validateDistribution(dist, cfg, d, insertionScope);
+    return dist;
+}
+
+
+Foam::demPropertiesReader::insertion
+Foam::demPropertiesReader::readInsertion
+(
+    const dictionary& dict,
+    const dem::WorldConfig& cfg
+)
+{
+    const dictionary& particles = subDict(dict, "particles", "");
+    checkKeys(particles, "particles", {"insertion"});
+    const dictionary& d = subDict(particles, "insertion", "particles");
+    checkKeys
+    (
+        d, "particles.insertion",
+        {
+            "number", "diameter", "distribution", "material", "min", "max",
+            "seed", "allowAtRestart"
+        }
+    );
+    const std::string scope("particles.insertion");
+
+    insertion ins;
+
+    ins.number = d.get<label>("number", keyType::LITERAL);
+    if (ins.number < 0)
+    {
+        refuse(d, scope, "number", Foam::name(ins.number), "must be >= 0");
+    }
+    ins.material = d.get<word>("material", keyType::LITERAL);
+    ins.min = getVector(d, "min");
+    ins.max = getVector(d, "max");
+    ins.seed = d.getOrDefault<label>("seed", 1, keyType::LITERAL);
+    ins.allowAtRestart =
+        d.getOrDefault<bool>("allowAtRestart", false, keyType::LITERAL);
+
+    ins.materialIndex = materialIndex(cfg, d, scope, "material", ins.material);
+    if (!(cfg.materials[ins.materialIndex].density > 0))
+    {
+        refuse
+        (
+            d, scope, "material", ins.material,
+            "particles need a material with a density "
+            "(materials." + ins.material + ".density)"
+        );
+    }
+
+    if (d.found("distribution", keyType::LITERAL))
+    {
+        if (d.found("diameter", keyType::LITERAL))
+        {
+            refuse
+            (
+                d, scope, "diameter", str(d.get<scalar>("diameter")),
+                "give either diameter (one size) or distribution { }, not both"
+            );
+        }
+        ins.distribution =
+            readSizeDistribution(d, scope, cfg, ins.materialIndex);
+    }
+    else
+    {
+        ins.distribution = dem::SizeDistribution::fixedSize
+        (
+            getPositive(d, "diameter", scope), ins.materialIndex
+        );
+    }
+    ins.diameter = ins.distribution.largestDiameter();
+
+    for (direction i = 0; i < vector::nComponents; ++i)
+    {
+        if (!(ins.max[i] - ins.min[i] >= ins.diameter))
+        {
+            OStringStream os;
+            os << ins.max << " (min " << ins.min << ")";
+            refuse
+            (
+                d, scope, "max", os.str(),
+                "the region must be at least one diameter ("
+              + str(ins.diameter) + ") wide in every direction"
+            );
+        }
+        if
+        (
+            ins.min[i] < cfg.domainMin[i] - SMALL
+         || ins.max[i] > cfg.domainMax[i] + SMALL
+        )
+        {
+            OStringStream os;
+            os << "[" << ins.min << ", " << ins.max << "]";
+            OStringStream dom;
+            dom << "must lie inside the domain ["
+                << vector(cfg.domainMin[0], cfg.domainMin[1], cfg.domainMin[2])
+                << ", "
+                << vector(cfg.domainMax[0], cfg.domainMax[1], cfg.domainMax[2])
+                << "]";
+            refuse(d, scope, "min/max", os.str(), dom.str());
+        }
+    }
+
+    return ins;
+}
+
+
+// ************************************************************************* //
