@@ -40,6 +40,10 @@ Ladders (one setting changed from the base run of each case):
                     linear law, with its own noise floor; the collisions; the
                     DEM alone on the settled bed (CPU per particle-step).
                     In --quick only when asked for (--only contactLaw).
+  lubrication       the squeeze-film force (h_co = R/10, h_r = R/1000) beside the
+                    dry law, and beside the liquid restitution, against the liquid
+                    CCDM's Stokes-number restitution; only when asked for
+                    (--only lubrication).
 
 Output (in --out, default build/fidelityLadder/<mode>): results.csv (one row
 per run), error_vs_walltime.png (Pareto front marked), summary.md (the
@@ -312,6 +316,18 @@ def hertz_law(case):
     for pair, E, e, _ in hertz_contacts():
         sub(p, r"^(\s*%s\s*)\{[^}]*\}" % re.escape(pair), r"\g<1>{ %s }" % hertz_entry(E, e))
     set_top(p, "characteristicVelocity", "%g" % HERTZ_V)
+
+
+# Squeeze-film lubrication (doc/dem.md section 1.10) beside the dry law: cut-off R/10, roughness
+# R/1000 for the Table 1 spheres (R = 2.5 mm), the values of section 1.10's rebound study
+LUBRICATION = "lubrication true; lubricationCutoff 2.5e-4; lubricationRoughness 2.5e-6;"
+
+
+def lubrication_film(case):
+    """Every contact pair of the case with the lubrication film added."""
+    p = os.path.join(case, "constant", "demProperties")
+    for pair in ("glass-glass", "glass-wall"):
+        sub(p, r"^(\s*%s\s*)\{([^}]*)\}" % re.escape(pair), r"\g<1>{\g<2> %s }" % LUBRICATION)
 
 
 def scene_check_contact_times(log):
@@ -733,6 +749,15 @@ class Ladder:
                  compose(dry, hertz_law), "linearDry"),
                 ("contactLaw", "linearDryNoise", "linear law, dry, p tolerance 1e-9 (noise floor)", "",
                  compose(dry, perturb_pressure_tolerance), "linearDry"),
+            ]
+        # lubrication: the film beside the dry law, and beside the liquid restitution (counts the
+        # film twice), against the liquid CCDM's Stokes-number restitution (the base)
+        if self.a.only and "lubrication" in self.a.only:
+            bed += [
+                ("lubrication", "lubricationDry", "lubrication film beside the dry law", "",
+                 compose(dry, lubrication_film), "liquid"),
+                ("lubrication", "lubricationAndLiquid", "lubrication film and the liquid restitution", "",
+                 compose(base, lubrication_film), "liquid"),
             ]
         # settling sphere: (ladder, name, setting, value, edit)
         settle.append(("base", "settle", "drag + pressureGradient + addedMass, dT 5e-4 (base)", "", base))
