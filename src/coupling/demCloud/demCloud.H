@@ -59,6 +59,7 @@ SourceFiles
     demCloud.C
     demCloudLocate.C
     demCloudIO.C
+    demCloudLagrangian.C
     demPropertiesReader.C
 
 \*---------------------------------------------------------------------------*/
@@ -148,12 +149,24 @@ class demCloud
         //- Checksum of the particle state (identical on all ranks)
         scalar stateChecksum() const;
 
+        //- The owned particles as the OpenFOAM lagrangian cloud
+        //  lagrangianCloudName in <time>/lagrangian/ of this rank's case
+        //  (positions, U, omega, d, material; origId = DEM id); collective:
+        //  every rank calls it (demCloudLagrangian.C)
+        void writeLagrangian() const;
+
         //- No copy
         demCloud(const demCloud&) = delete;
         void operator=(const demCloud&) = delete;
 
 
 public:
+
+    // Static data
+
+        //- Name of the lagrangian cloud written at write times: "demCloud"
+        static const word lagrangianCloudName;
+
 
     // Constructors
 
@@ -258,7 +271,9 @@ public:
         // Output
 
             //- Write <time>/particles/{state,particles.vtp,particles.csv}
-            //  (case root, master only) and <case>/particles.vtp.series
+            //  (case root, master only) and <case>/particles.vtp.series;
+            //  and, on every rank, its particles as the lagrangian cloud
+            //  <time>/lagrangian/demCloud (writeLagrangian)
             bool write() const;
 
             //- Log particle count, max speed, contacts, kinetic energy

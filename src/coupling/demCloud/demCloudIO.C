@@ -304,6 +304,7 @@ bool Foam::demCloud::write() const
         }
     }
 
+    writeLagrangian();
 
     return true;
 }
