@@ -176,6 +176,7 @@ private:
         bool stateAgitated = false;   // the particle state's fluctuations measurable
         scalar vImpact = 0;           // typical normal impact speed
         bool impactsDistributed = false;  // Rayleigh-spread about vImpact
+        bool impactsMeasured = false; // vImpact from the state's approaching pairs
         std::string impactWhy;        // where vImpact came from
 
         bool moving() const { return !fixedBed; }

@@ -43,6 +43,23 @@ void Foam::sceneAdvisor::estimateImpacts(operatingState& op) const
     {
         vWhy = "fixed bed: no impacts";
     }
+    else if (stateAgitated && !s.approachSpeeds.empty())
+    {
+        // the impacts that occur: the state's closing neighbour pairs,
+        // collision-weighted (for Maxwellian neighbours this is the
+        // sqrt(pi theta) below; neighbours moving together close slower)
+        vImpact = sn::judgeImpacts
+        (
+            s.approachSpeeds, s.approachBand, s.nParticles,
+            0.5*s.particleMass(), 1, d, s.rhoP, s.mu, 10
+        ).meanSpeed;
+        op.impactsMeasured = true;
+        vWhy = "measured: collision-weighted approach speed of the state's "
+            + fmt(scalar(s.approachSpeeds.size()), "%.0f") + " neighbour pairs"
+              " closing within " + fmt(s.approachBand, "%.2g") + " m of contact"
+              " (rms fluctuation " + fmt(s.velocityFluctuation, "%.3g")
+            + " m/s)";
+    }
     else if (stateAgitated)
     {
         vImpact = std::sqrt(pi)*s.velocityFluctuation;
@@ -107,8 +124,31 @@ void Foam::sceneAdvisor::judgeCollisions(const operatingState& op)
         }
     }
     const scalar StImpact = sn::impactStokes(vImpact, d, rhoP, mu);
+    // Measured impacts: what the liquid law changes at each of them, and
+    // the rebound impulse it removes per unit time, a force that compares
+    // with the buoyant weight like the fluid forces (the pair's dry
+    // restitution, equal spheres: m_red = m/2)
+    sn::measuredImpacts measured;
+    if (op.impactsMeasured)
+    {
+        scalar eDry = 1;
+        for (const auto& c : s.contacts)
+        {
+            if (!c.wall)
+            {
+                eDry = c.restitution;
+                break;
+            }
+        }
+        measured = sn::judgeImpacts
+        (
+            s.approachSpeeds, s.approachBand, s.nParticles,
+            0.5*s.particleMass(), eDry, d, rhoP, mu, StCritical
+        );
+    }
     const scalar eFactor =
-        distributed
+        op.impactsMeasured ? measured.restitutionFactor
+      : distributed
       ? sn::meanLiquidRestitutionFactor(StImpact, StCritical)
       : sn::liquidRestitutionFactor(StImpact, StCritical);
     if (s.velocityFluctuation >= 0)
@@ -123,16 +163,49 @@ void Foam::sceneAdvisor::judgeCollisions(const operatingState& op)
         "at the typical impact; St_c = " + fmt(StCritical)
       + ": no rebound below it");
     add("restitutionFactor", "e_liquid/e_dry at the impacts", eFactor, "",
-        distributed
+        op.impactsMeasured
+      ? "1 - St_c/St at each measured impact, collision-weighted"
+      : distributed
       ? "1 - St_c/St averaged over Rayleigh-distributed impact speeds"
       : "1 - St_c/St");
+    const scalar relForce =
+        op.impactsMeasured ? measured.forceChange/op.Wb : -1;
+    // a connected plug (a lasting contact per two particles or more): the
+    // liquid law also damps the lasting contacts, which the impacts' force
+    // does not count, so a listed liquid restitution gets no NOTE
+    const bool lastingContacts =
+        s.nOverlappingPairs >= 0 && 2*s.nOverlappingPairs >= s.nParticles;
+    if (op.impactsMeasured)
+    {
+        add("overlappingPairs", "pairs in lasting contact (state)",
+            s.nOverlappingPairs, "", "overlapping neighbours");
+        add("restitutionForce", "rebound impulse the liquid removes / Wb",
+            relForce, "", "(2/N) sum m_red e_dry (1 - e_liq/e_dry) w^2/band"
+            " over the measured impacts, per particle");
+    }
     {
         const scalar change = (vImpact > 0) ? 1 - eFactor : 0;
         std::string level("ok"), message;
         const std::string size =
             "e_liquid/e_dry = " + fmt(eFactor, "%.3g") + " at St = "
-          + fmt(StImpact, "%.3g") + " (v = " + fmt(vImpact, "%.2g") + " m/s)";
-        if (!liquidDamping && change >= opts_.warnFraction)
+          + fmt(StImpact, "%.3g") + " (v = " + fmt(vImpact, "%.2g") + " m/s)"
+          + (
+                op.impactsMeasured
+              ? "; the impacts' rebound impulse changes by "
+              + percent(relForce) + " of the buoyant weight"
+              : ""
+            );
+        // measured impacts: judged by the force they carry, as the fluid
+        // forces are; else by the change of e at the modelled impact
+        const scalar judged = op.impactsMeasured ? relForce : change;
+        if (op.impactsMeasured && liquidDamping && judged < opts_.noteFraction && lastingContacts)
+        {
+            message = "listed, impacts carry " + percent(relForce) + " of the"
+                " buoyant weight, but the law also damps the "
+              + fmt(scalar(s.nOverlappingPairs), "%.0f") + " lasting contacts"
+                " (not estimated): " + size;
+        }
+        else if (!liquidDamping && judged >= opts_.warnFraction)
         {
             level = "WARNING";
             message = "neglected liquid restitution lowers e by ~"
@@ -143,7 +216,7 @@ void Foam::sceneAdvisor::judgeCollisions(const operatingState& op)
                     " (law linear with damping liquid has)"
                 );
         }
-        else if (liquidDamping && change < opts_.noteFraction)
+        else if (liquidDamping && judged < opts_.noteFraction)
         {
             level = "NOTE";
             message = "listed liquid restitution changes e by < "
@@ -156,7 +229,7 @@ void Foam::sceneAdvisor::judgeCollisions(const operatingState& op)
                 + ", changes e by " + percent(change) + ": " + size;
         }
         forces_.push_back
-            ({"liquidRestitution", liquidDamping, -1, change, level, message});
+            ({"liquidRestitution", liquidDamping, relForce, change, level, message});
     }
 }
 

@@ -50,7 +50,6 @@ void Foam::sceneAdvisor::judgeFluidForces
     // Particle acceleration scale: a particle released from rest
     // (buoyant weight over the inertia with the added mass)
     const scalar aP = (rhoP - rhoF)*g/(rhoP + Ca*rhoF);
-    const scalar Fam = moving ? cAddedMass*aP : 0;
     add("addedMassRatio", "added-mass ratio Ca rho_f/rho_p", Ca*rhoF/rhoP, "",
         "added mass / particle mass; explicit added mass is unstable >= 1");
 
@@ -72,6 +71,29 @@ void Foam::sceneAdvisor::judgeFluidForces
     estimateImpacts(op);
     const scalar vImpact = op.vImpact;
     const bool stateAgitated = op.stateAgitated;
+
+    // The particles' acceleration relative to the fluid, which the added
+    // mass resists: the drag relaxes a velocity that is dv off its
+    // equilibrium at dv beta/(m + Ca rho_f V). Released from rest, dv is
+    // the drag-limited speed Wb/beta: the release acceleration aP. In an
+    // agitated state dv is the measured fluctuation (its magnitude over the
+    // moving directions): a calm plug's particles barely accelerate
+    const scalar dvState =
+        stateAgitated
+      ? std::sqrt(scalar(max(s.nMovingDirections, label(1))))*s.velocityFluctuation
+      : 0;
+    const scalar aRel =
+        !moving ? 0
+      : stateAgitated
+      ? sn::relaxationAcceleration(dvState, op.betaOp, m + cAddedMass, aP)
+      : aP;
+    const scalar Fam = cAddedMass*aRel;
+    if (stateAgitated && moving)
+    {
+        add("relativeAcceleration", "particle acceleration (added mass)", aRel,
+            "m/s2", "fluctuation " + fmt(dvState, "%.3g") + " m/s x beta/(m + Ca"
+            " rho_f V); at rest released: " + fmt(aP, "%.3g") + " m/s2");
+    }
 
     // Spin: measured (option -spin, else the rms spin of an agitated
     // particle state; a settled one's residual spin says nothing),
@@ -181,10 +203,13 @@ void Foam::sceneAdvisor::judgeFluidForces
     judgeForce
     (
         "addedMass", models.isListed(forceRole::addedMass), Fam, Wb, FD,
-        moving
-      ? "Ca rho_f V a at a particle's release acceleration (Ca rho_f/(rho_p +"
+        !moving
+      ? "particles at rest in a fixed bed"
+      : stateAgitated
+      ? "Ca rho_f V a at the particle state's acceleration a = "
+      + fmt(aRel, "%.3g") + " m/s2 (its fluctuation relaxed by the drag)"
+      : "Ca rho_f V a at a particle's release acceleration (Ca rho_f/(rho_p +"
         " Ca rho_f) of Wb)"
-      : "particles at rest in a fixed bed"
     );
     judgeForce
     (

@@ -252,11 +252,18 @@ void Foam::sceneAdvisor::judgeNumerics(const operatingState& op)
     }
     else if (s.voidageModel == "dividedVolume")
     {
-        if (dxOverD < 2 && s.smoothingModel == "none")
+        const bool cellSpread = (s.pointSpread == "cell");
+        if
+        (
+            sn::dividedVolumeNeedsSmoothing(dxOverD, cellSpread)
+         && s.smoothingModel == "none"
+        )
         {
             judgeSetting("voidage model", "WARNING",
                 "dividedVolume with dx/d = " + fmt(dxOverD, "%.3g")
-              + " < 2 and no smoothing: add smoothing { model diffusion;"
+              + (cellSpread ? " < 1 (pointSpread cell)" : " < 2 (pointSpread "
+              + s.pointSpread + ")")
+              + " and no smoothing: add smoothing { model diffusion;"
                 " length " + fmt(1.5*d, "%.2g") + "; }");
         }
         else if (dxOverD >= 4)
@@ -271,7 +278,13 @@ void Foam::sceneAdvisor::judgeNumerics(const operatingState& op)
         {
             judgeSetting("voidage model", "ok",
                 "dividedVolume with dx/d = " + fmt(dxOverD, "%.3g")
-              + (s.smoothingModel != "none" ? ", smoothed" : ""));
+              + (s.smoothingModel != "none" ? ", smoothed" : "")
+              + (
+                    s.smoothingModel == "none" && dxOverD < 2 && cellSpread
+                  ? " (pointSpread cell spreads a particle over d + dx >= 2 d:"
+                    " no smoothing needed, doc/fidelity.md)"
+                  : ""
+                ));
         }
     }
     else if (!s.voidageModel.empty())

@@ -54,6 +54,10 @@ Foam::sceneInput::sceneInput
             v.isDict("smoothing")
           ? v.subDict("smoothing").get<word>("model")
           : word("none");
+        // dividedVolume's default spread is the cell's (doc/solver.md 5)
+        pointSpread =
+            v.subOrEmptyDict("dividedVolumeCoeffs")
+            .lookupOrDefault<word>("pointSpread", "cell");
     }
     couplingInterval = from.couplingInterval;
     deltaT = runTime.deltaTValue();
@@ -244,6 +248,8 @@ void Foam::sceneInput::readParticles
     velocityFluctuation =
         nMovingDirections > 0 ? std::sqrt(sumVar/nMovingDirections) : 0;
     spinRms = std::sqrt(sumW2/n);
+
+    measureImpacts(p);
 }
 
 

@@ -143,6 +143,15 @@ public:
     scalar velocityFluctuation = -1;
     label nMovingDirections = 0;
     scalar spinRms = -1;
+    // From a particle state: the impacts that occur, i.e. the normal
+    // approach speeds of the neighbour pairs whose gap is below
+    // approachBand (a tenth of the smallest diameter), and the pairs in
+    // lasting contact (overlapping); -1: no state
+    std::vector<scalar> approachSpeeds;
+    scalar approachBand = 0;
+    label nOverlappingPairs = -1;
+    // How dividedVolume shares its points (dividedVolumeCoeffs.pointSpread)
+    word pointSpread;
 
     // DEM
     scalar dtDem = 0;
@@ -212,6 +221,9 @@ private:
         const dem::WorldConfig& cfg,
         const bool fromState
     );
+    //- From a state: the closing speeds of near neighbour pairs and the
+    //  overlapping pairs (sceneInputImpacts.C)
+    void measureImpacts(const dem::ParticleStore& p);
     void readInlet(const volVectorField& U);
     void measureMesh(const fvMesh& mesh);
 };

@@ -6,6 +6,7 @@
 #include "sceneNumbers.H"
 #include "mathematicalConstants.H"
 
+#include <algorithm>
 #include <cmath>
 
 using Foam::constant::mathematical::pi;
@@ -207,6 +208,58 @@ Foam::scalar Foam::sceneNumbers::meanLiquidRestitutionFactor
     const double c = std::sqrt(0.5*M_PI);
     const double u = StCritical/StMean*c;
     return std::exp(-0.5*u*u) - u*c*std::erfc(u/std::sqrt(2.0));
+}
+
+
+Foam::scalar Foam::sceneNumbers::relaxationAcceleration
+(
+    const scalar dv, const scalar beta, const scalar inertia,
+    const scalar aRelease
+)
+{
+    return std::min(aRelease, std::abs(dv)*beta/inertia);
+}
+
+
+Foam::sceneNumbers::measuredImpacts Foam::sceneNumbers::judgeImpacts
+(
+    const std::vector<scalar>& approachSpeeds,
+    const scalar band,
+    const label nParticles,
+    const scalar mRed,
+    const scalar eDry,
+    const scalar d, const scalar rhoP, const scalar mu,
+    const scalar StCritical
+)
+{
+    measuredImpacts m;
+    scalar sumW = 0, sumW2 = 0, sumWf = 0, sumImpulseRate = 0;
+    for (const scalar w : approachSpeeds)
+    {
+        const scalar f =
+            liquidRestitutionFactor(impactStokes(w, d, rhoP, mu), StCritical);
+        sumW += w;
+        sumW2 += w*w;
+        sumWf += w*f;
+        sumImpulseRate += mRed*eDry*(1 - f)*w*w/band;
+    }
+    m.nApproaching = label(approachSpeeds.size());
+    if (sumW > 0)
+    {
+        m.meanSpeed = sumW2/sumW;
+        m.restitutionFactor = sumWf/sumW;
+    }
+    m.forceChange = nParticles > 0 ? 2*sumImpulseRate/nParticles : 0;
+    return m;
+}
+
+
+bool Foam::sceneNumbers::dividedVolumeNeedsSmoothing
+(
+    const scalar dxOverD, const bool cellSpread
+)
+{
+    return dxOverD < (cellSpread ? 1 : 2);
 }
 
 

@@ -115,6 +115,51 @@ scalar meanLiquidRestitutionFactor
     const scalar StMean, const scalar StCritical
 );
 
+//- Acceleration of a particle whose velocity is dv off the velocity the
+//  drag relaxes it to: dv beta/inertia (beta = dF_D/du_r, inertia = m plus
+//  the added mass), at most aRelease, a particle's from rest (for which dv
+//  is the whole drag-limited speed Wb/beta, so aRelease = Wb/inertia)
+scalar relaxationAcceleration
+(
+    const scalar dv, const scalar beta, const scalar inertia,
+    const scalar aRelease
+);
+
+//- The impacts measured in a particle state and what the liquid
+//  restitution changes at them
+struct measuredImpacts
+{
+    label nApproaching = 0;       // pairs closing within the gap band
+    scalar meanSpeed = 0;         // collision-weighted: sum w^2/sum w
+    scalar restitutionFactor = 1; // collision-weighted <e_liq/e_dry>
+    scalar forceChange = 0;       // rebound impulse removed per particle per s [N]
+};
+
+//- Judge the measured normal approach speeds w of the neighbour pairs whose
+//  gap is within `band` of contact: collision-weighted means (a pair closes
+//  at a rate ~ w, so weight w: for Maxwellian neighbours sum w^2/sum w =
+//  sqrt(pi theta), the Rayleigh mean), and the rebound impulse the liquid
+//  law removes, per particle and unit time: (2/N) sum mRed eDry (1 - f(w)) w
+//  w/band (each impact loses mRed (e_dry - e_liq) w; a pair within the band
+//  closing at w impacts at a rate ~ w/band; each impact acts on 2 of the N
+//  particles); f(w) = max(0, 1 - St_c/St(w))
+measuredImpacts judgeImpacts
+(
+    const std::vector<scalar>& approachSpeeds,
+    const scalar band,
+    const label nParticles,
+    const scalar mRed,
+    const scalar eDry,
+    const scalar d, const scalar rhoP, const scalar mu,
+    const scalar StCritical
+);
+
+//- Does dividedVolume at this cell size need smoothing? A particle's volume
+//  must be spread over >= 2 d (the linear spread's measured limit, dx >= 2 d
+//  unsmoothed: doc/fidelity.md); the cell spread (cellSpread) spreads each
+//  point over its cell, so a particle over d + dx: enough from dx = d
+bool dividedVolumeNeedsSmoothing(const scalar dxOverD, const bool cellSpread);
+
 } // End namespace sceneNumbers
 } // End namespace Foam
 

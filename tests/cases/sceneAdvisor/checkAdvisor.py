@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Checks of ccdmSceneAdvisor's numbers and verdicts (called by ./run).
 
-usage: checkAdvisor.py WORKDIR   (WORKDIR/{liquid,dragOnly,fixedBed}/advisor.json)
+usage: checkAdvisor.py WORKDIR   (WORKDIR/<case>/advisor.json, the cases of ./run)
 
 Hand values: doc/formulation.md (sections 4, 5.1), doc/dem.md (sections 1.1,
 1.4) and doc/reference-values.md (section "Scene advisor"), each with its
@@ -11,7 +11,9 @@ Tolerance 1 % on every number: the hand values are quoted to 3-4 digits
 (e.g. t_c = 24.4 us, Re_t = 2318), so 1 % is their rounding plus margin,
 while a wrong formula (reduced mass m instead of m/2: t_c x 1.41; Re built
 with the radius: x 0.5; Schiller-Naumann instead of Dallavalle: u_t 0.510)
-is off by far more.
+is off by far more. The calm plug's verdicts (case 9) are checked against
+the fidelity ladder's measured responses (doc/fidelity.md, the force-set
+table of "Rerun with the cell-spread voidage").
 """
 import json
 import os
@@ -106,6 +108,53 @@ def model_impact(q):
         else:
             hi = x
     return vinf*(1 - math.exp(-lo))
+
+
+def read_state(path):
+    """positions, velocities and radii of a version-1 ccdmDEM state (the
+    layout makeState.py writes: src/dem/src/StateIO.cpp)"""
+    import struct
+    b = open(path, "rb").read()
+    n = struct.unpack_from("<q", b, 16)[0]
+    off = 16 + 24 + 32
+    x = struct.unpack_from("<%dd" % (3*n), b, off)
+    v = struct.unpack_from("<%dd" % (3*n), b, off + 24*n)
+    r = struct.unpack_from("<%dd" % n, b, off + 6*24*n)
+    return ([x[3*i:3*i + 3] for i in range(n)], [v[3*i:3*i + 3] for i in range(n)], r)
+
+
+def closing_pairs(path, band_fraction=0.1):
+    """The impacts a state holds, by brute force over all pairs (not the
+    advisor's grid search): the normal closing speeds of the pairs whose gap
+    is below band_fraction of the diameter, and the overlapping pairs"""
+    x, v, r = read_state(path)
+    band = band_fraction*2*min(r)
+    speeds, overlapping = [], 0
+    for i in range(len(x)):
+        for j in range(i + 1, len(x)):
+            dx = [x[j][k] - x[i][k] for k in range(3)]
+            dist = math.sqrt(sum(c*c for c in dx))
+            contact = r[i] + r[j]
+            if dist >= contact + band:
+                continue
+            if dist < contact*(1 - 1e-12):   # beyond round-off
+                overlapping += 1
+            w = sum((v[i][k] - v[j][k])*dx[k] for k in range(3))/dist
+            if w > 0:
+                speeds.append(w)
+    return speeds, overlapping, band
+
+
+def impacts_hand(speeds, band, n, e_dry, st_c=10.0):
+    """collision-weighted speed and restitution, and the rebound impulse the
+    liquid law removes per particle / Wb (doc/fidelity.md, the formulas)"""
+    m = RHOP*math.pi/6*d**3
+    wb = (RHOP - RHO)*math.pi/6*d**3*G
+    f = [max(0.0, 1 - st_c/stokes(w, d)) for w in speeds]
+    sw = sum(speeds)
+    force = 2.0/n*sum(m/2*e_dry*(1 - fk)*w*w/band for w, fk in zip(speeds, f))
+    return (sum(w*w for w in speeds)/sw, sum(w*fk for w, fk in zip(speeds, f))/sw,
+            force/wb)
 
 
 def load(work, name):
@@ -225,21 +274,88 @@ def main():
     aq, av = ag["quantities"], verdicts(ag)
     # exact: variance 0.03^2 in x, 0.04^2 in y, two moving directions
     rms = math.sqrt((0.03**2 + 0.04**2)/2)
-    v_hand = math.sqrt(math.pi)*rms     # mean normal relative speed, 0.06267 m/s
-    st_hand = stokes(v_hand, d)         # 95.7
-    f_hand = rayleigh_factor(v_hand, d) # 0.845
     expect(abs(aq.get("velocityFluctuation", -1) - rms) < 1e-6*rms,
            "rms fluctuation %.6g m/s vs %.6g (sqrt((A^2 + B^2)/2))"
            % (aq.get("velocityFluctuation", -1), rms))
+    # the impacts measured in the state: on this lattice neighbours close at
+    # 2A (800 pairs along x) and 2B (780 along y); collision-weighted speed
+    # sum w^2/sum w = 0.0713 m/s (sqrt(pi) rms = 0.0627 would be the
+    # Maxwellian guess). Counted here by brute force from the file; 1e-6:
+    # the sums of the same 1580 speeds in another order
+    speeds, overlapping, band = closing_pairs(os.path.join(work, "agitated", "0", "particles", "state"))
+    expect(len(speeds) == 1580 and abs(max(speeds) - 0.08) < 1e-9 and abs(min(speeds) - 0.06) < 1e-9,
+           "closing pairs %d (800 at 2A = 0.06, 780 at 2B = 0.08 m/s)" % len(speeds))
+    v_hand, f_hand, force_hand = impacts_hand(speeds, band, 1600, aq["restitutionDryPair"])
+    st_hand = stokes(v_hand, d)
     expect(abs(aq["impactVelocity"] - v_hand) < 1e-6*v_hand,
-           "impact velocity %.5g vs sqrt(pi) rms = %.5g m/s" % (aq["impactVelocity"], v_hand))
+           "impact velocity %.5g vs the pairs' sum w^2/sum w = %.5g m/s" % (aq["impactVelocity"], v_hand))
     expect(abs(aq["StImpact"] - st_hand) < 1e-4*st_hand,
            "St %.4g vs m v/(6 pi mu r^2) = %.4g" % (aq["StImpact"], st_hand))
-    expect(abs(aq["restitutionFactor"] - f_hand) < 1e-4,
-           "e_liq/e_dry %.5f vs the Rayleigh average %.5f" % (aq["restitutionFactor"], f_hand))
+    expect(abs(aq["restitutionFactor"] - f_hand) < 1e-6,
+           "e_liq/e_dry %.5f vs collision-weighted over the pairs %.5f" % (aq["restitutionFactor"], f_hand))
+    expect(abs(av["liquidRestitution"]["relWeight"] - force_hand) < 1e-6*force_hand,
+           "rebound impulse removed %.4g of Wb vs %.4g" % (av["liquidRestitution"]["relWeight"], force_hand))
     expect(abs(aq["spin"] - 6) < 1e-9, "spin %.6g = the state's rms 6 rad/s" % aq["spin"])
     expect(av["liquidRestitution"]["level"] == "WARNING" and not av["liquidRestitution"]["listed"],
-           "neglected liquid restitution (e lowered %.1f %%) -> WARNING" % (100*(1 - f_hand)))
+           "neglected liquid restitution (e lowered %.1f %%, %.1f %% of Wb) -> WARNING"
+           % (100*(1 - f_hand), 100*force_hand))
+
+    print("9. calm plug (lattice in lasting contact moving as a whole, rms 0.0141 m/s)")
+    # Against the ladder (doc/fidelity.md, "Rerun with the cell-spread
+    # voidage", Force sets table; the window: the lifted plug, rms 0.015
+    # m/s): liquid less addedMass changed var ux 0.8 %, var uy 2.0 %;
+    # dry instead of liquid restitution var ux 2.3 %, var uy 0.05 % (noise
+    # floor 0.08 %). Both matter a little: neither a WARNING if neglected
+    # (>= 5 %) nor a NOTE if listed (< 1 %, as the viscous torque's 0.7 %).
+    pl = load(work, "plug")
+    pq, pv = pl["quantities"], verdicts(pl)
+    pn = verdicts(load(work, "plugNeglected"))
+    rms = math.sqrt((0.02**2/2 + 0.02**2/2)/2)
+    expect(abs(pq.get("velocityFluctuation", -1) - rms) < 1e-6*rms,
+           "rms fluctuation %.6g vs sqrt((A^2/2 + B^2/2)/2) = %.6g m/s" % (pq.get("velocityFluctuation", -1), rms))
+    # added mass: Ca rho_f V a, a = |v'| beta/(m + Ca rho_f V), |v'| =
+    # sqrt(2) rms, beta = dF/du_r of the Di Felice drag written here at the
+    # operating state (0.5 %: another central difference, as above)
+    V = math.pi/6*d**3
+    ur, eps = pq["slip"], pq["bedVoidage"]
+    h = 1e-4*ur
+    beta = (drag(ur + h, eps, d) - drag(ur - h, eps, d))/(2*h)
+    a_hand = math.sqrt(2)*rms*beta/(RHOP*V + 0.5*RHO*V)
+    am_hand = 0.5*RHO*V*a_hand/((RHOP - RHO)*V*G)
+    expect(abs(pv["addedMass"]["relWeight"] - am_hand) < 5e-3*am_hand,
+           "added mass %.4g of Wb vs Ca rho_f V |v'| beta/(m + Ca rho_f V) = %.4g (release: 0.154)"
+           % (pv["addedMass"]["relWeight"], am_hand))
+    expect(pv["addedMass"]["level"] == "ok" and pn["addedMass"]["level"] == "ok"
+           and not pn["addedMass"]["listed"],
+           "added mass: listed ok (no NOTE), neglected ok (no WARNING), as the ladder's 0.8-2.0 %%: %s / %s"
+           % (pv["addedMass"]["level"], pn["addedMass"]["level"]))
+    speeds, overlapping, band = closing_pairs(os.path.join(work, "plug", "0", "particles", "state"))
+    v_hand, f_hand, force_hand = impacts_hand(speeds, band, 1600, pq["restitutionDryPair"])
+    expect(abs(pq["impactVelocity"] - v_hand) < 1e-6*v_hand and max(speeds) < 2*0.02*math.sin(math.pi/40) + 1e-12,
+           "impact velocity %.4g vs the %d closing pairs' %.4g m/s (<= 2A sin(pi/40) = 3.1 mm/s)"
+           % (pq["impactVelocity"], len(speeds), v_hand))
+    expect(abs(pv["liquidRestitution"]["relWeight"] - force_hand) < 1e-6*force_hand
+           and force_hand < 0.01,
+           "rebound impulse the liquid removes %.3g %% of Wb vs %.3g %% (< 1 %%)"
+           % (100*pv["liquidRestitution"]["relWeight"], 100*force_hand))
+    expect(pq.get("overlappingPairs") == overlapping == 3120,
+           "lasting contacts %s = %d (the lattice's 3120 neighbours)" % (pq.get("overlappingPairs"), overlapping))
+    expect(pv["liquidRestitution"]["level"] == "ok" and pn["liquidRestitution"]["level"] == "ok"
+           and not pn["liquidRestitution"]["listed"],
+           "liquid restitution: listed ok (lasting contacts: no NOTE), neglected ok (no WARNING),"
+           " as the ladder's 2.3 %%: %s / %s" % (pv["liquidRestitution"]["level"], pn["liquidRestitution"]["level"]))
+
+    print("10. dividedVolume without smoothing in cells below 2 d")
+    # the cell spread spreads a particle over d + dx (doc/solver.md 5): the
+    # ladder measured it 3.1 % off at dx = 2 d unsmoothed where the linear
+    # spread was 78 % off (doc/fidelity.md, voidage rung); smoothing is asked
+    # for below dx = d (cell) and, as before, below 2 d (linear)
+    for name, dx_hand, level in (("cellD", 1.0, "ok"), ("linearD", 1.0, "WARNING"),
+                                 ("cellHalfD", 0.5, "WARNING")):
+        j = load(work, name)
+        lv_ = verdicts(j)["voidage model"]
+        expect(abs(j["quantities"]["dxOverD"] - dx_hand) < 1e-6 and lv_["level"] == level,
+               "%s: dx/d %.3g -> %s (%s)" % (name, j["quantities"]["dxOverD"], lv_["level"], level))
 
     print("8. Hertz-Mindlin contacts (e = 1), characteristicVelocity 0.2 m/s")
     hz = load(work, "hertz")
