@@ -136,7 +136,14 @@ int main(int argc, char *argv[])
         // time restarts exactly
         const bool stopNow =
             coupling.atIntervalEnd() && stopSignals.requested();
-        const bool writing = runTime.writeTime() || stopNow;
+        // The end time is always written: after a restart from a time off
+        // the write grid (a stop by signal) OpenFOAM counts the write
+        // interval from the new start, and the end would be lost
+        const bool endNotWritten =
+            !runTime.writeTime()
+         && runTime.value() + 0.5*runTime.deltaTValue()
+         >= runTime.endTime().value();
+        const bool writing = runTime.writeTime() || stopNow || endNotWritten;
         if (writing)
         {
             timeFolders.beginWrite();
@@ -144,7 +151,8 @@ int main(int argc, char *argv[])
         }
         coupling.log(CoNum);
 
-        const bool written = stopNow ? runTime.writeAndEnd() : runTime.write();
+        const bool written =
+            (stopNow || endNotWritten) ? runTime.writeAndEnd() : runTime.write();
         if (writing)
         {
             if (!returnReduce(written, andOp<bool>()))

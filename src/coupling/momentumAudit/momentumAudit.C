@@ -33,6 +33,7 @@ Foam::momentumAudit::momentumAudit(const dictionary& couplingDict)
     lastParticles_(Zero),
     lastFluid_(Zero),
     lastOwed_(Zero),
+    owedAtStart_(Zero),
     lastResidual_(0),
     balanced_(false)
 {
@@ -243,9 +244,9 @@ void Foam::momentumAudit::balance
     lastOwed_ = owed;
     const vector sum
     (
-        scalar(Jp.x + fluidReceived_.x) + owed.x(),
-        scalar(Jp.y + fluidReceived_.y) + owed.y(),
-        scalar(Jp.z + fluidReceived_.z) + owed.z()
+        scalar(Jp.x + fluidReceived_.x) + owed.x() - owedAtStart_.x(),
+        scalar(Jp.y + fluidReceived_.y) + owed.y() - owedAtStart_.y(),
+        scalar(Jp.z + fluidReceived_.z) + owed.z() - owedAtStart_.z()
     );
     lastResidual_ = mag(sum)/max(scalar(fluidScale_), VSMALL);
     balanced_ = true;

@@ -142,6 +142,10 @@ class momentumAudit
         vector lastParticles_;
         vector lastFluid_;
         vector lastOwed_;
+
+        //- What the ledger owed the fluid at this run's start (a restart:
+        //  impulses the particles received before it, paid after it)
+        vector owedAtStart_;
         scalar lastResidual_;
         bool balanced_;
 
@@ -212,6 +216,13 @@ public:
         //- Take the balance (at the end of a coupling interval): owed is
         //  what the ledger fields still give the fluid [N s]
         void balance(const dem::ParticleStore& p, const vector& owed);
+
+        //- What the ledger owed at the start of this run [N s] (zero for a
+        //  new run): J_p + J_f + owed - owedAtStart = 0 over a restarted run
+        void setOwedAtStart(const vector& owed)
+        {
+            owedAtStart_ = owed;
+        }
 
         //- The last balance's residual, |J_p + J_f + owed|/scale
         scalar residual() const

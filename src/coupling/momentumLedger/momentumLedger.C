@@ -70,9 +70,12 @@ Foam::momentumLedger::momentumLedger
     stepSource_(Zero),
     stepImplicitSource_(Zero)
 {
-    // What the ledger owes at the start (restart)
+    // What the ledger owes at the start (restart): as the last run left it
+    // (couplingState, unrounded); without it, from the ledger field
     owed_ =
-        rho_*mesh.time().deltaTValue()
+        state_.found("owed")
+      ? state_.get<vector>("owed")
+      : rho_*mesh.time().deltaTValue()
        *gSum(mesh.V().field()*ledger_.primitiveField());
 }
 
@@ -166,12 +169,19 @@ void Foam::momentumLedger::correct
 
     lastStepResidual_ = residual(stepInInterval, couplingInterval);
 
-    state_.set("particleImpulse", particleImpulse_);
-    state_.set("fluidImpulse", fluidImpulse_);
-    state_.set("impulseScale", impulseScale_);
-    state_.set("implicitImpulse", implicitImpulse_);
-    state_.set("accelImpulse", accelImpulse_);
-    state_.set("stepInInterval", stepInInterval);
+    {
+        // A dictionary entry keeps its value as text, made at the default
+        // precision: at 17 digits a restart reads back the unrounded sums
+        const unsigned int userPrecision = IOstream::defaultPrecision(17);
+        state_.set("particleImpulse", particleImpulse_);
+        state_.set("fluidImpulse", fluidImpulse_);
+        state_.set("owed", owed_);
+        state_.set("impulseScale", impulseScale_);
+        state_.set("implicitImpulse", implicitImpulse_);
+        state_.set("accelImpulse", accelImpulse_);
+        state_.set("stepInInterval", stepInInterval);
+        IOstream::defaultPrecision(userPrecision);
+    }
 
     if (mesh_.time().writeTime() && stepInInterval != 0)
     {

@@ -140,6 +140,9 @@ Foam::particleFluidCoupling::particleFluidCoupling
     nCouplingSteps_(0),
     demStepsAtStart_(0)
 {
+    // A restarted run's audit starts with what the fluid was still owed
+    audit_.setOwedAtStart(ledger_.owedImpulse());
+
     if (ledger_.stepInIntervalAtStart() != 0)
     {
         FatalErrorInFunction
