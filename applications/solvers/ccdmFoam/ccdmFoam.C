@@ -149,7 +149,8 @@ int main(int argc, char *argv[])
             timeFolders.beginWrite();
             cloud.write();
         }
-        coupling.log(CoNum);
+        // every written time has its log line (the stop and the end too)
+        coupling.log(CoNum, writing);
 
         const bool written =
             (stopNow || endNotWritten) ? runTime.writeAndEnd() : runTime.write();
