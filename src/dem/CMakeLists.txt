@@ -14,6 +14,8 @@ add_library(ccdmDem STATIC
     src/Config.cpp
     src/ContactLaw.cpp
     src/World.cpp
+    src/WorldNeighbours.cpp
+    src/WorldReports.cpp
     src/ContactForces.cpp
     src/LubricationForces.cpp
     src/StateIO.cpp
