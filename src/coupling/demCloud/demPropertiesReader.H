@@ -120,6 +120,10 @@ public:
             const dem::WorldConfig& cfg
         );
 
+        //- particles.insertion allowAtRestart (false without the entry):
+        //  for the restart check, which runs before the world is built
+        static bool insertionAllowedAtRestart(const dictionary& dict);
+
         //- The distribution { } of a particles.insertion entry; the
         //  insertion's material for the kinds with one material
         static dem::SizeDistribution readSizeDistribution

@@ -54,6 +54,21 @@ void validateDistribution
 
 // * * * * * * * * * * * * * * * * Sections  * * * * * * * * * * * * * * * //
 
+bool Foam::demPropertiesReader::insertionAllowedAtRestart
+(
+    const dictionary& dict
+)
+{
+    const dictionary* particles = dict.findDict("particles");
+    const dictionary* insertion =
+        particles ? particles->findDict("insertion") : nullptr;
+
+    return
+        insertion
+     && insertion->getOrDefault<bool>("allowAtRestart", false, keyType::LITERAL);
+}
+
+
 dem::SizeDistribution Foam::demPropertiesReader::readSizeDistribution
 (
     const dictionary& insertionDict,
@@ -198,8 +213,7 @@ Foam::demPropertiesReader::readInsertion
     ins.min = getVector(d, "min");
     ins.max = getVector(d, "max");
     ins.seed = d.getOrDefault<label>("seed", 1, keyType::LITERAL);
-    ins.allowAtRestart =
-        d.getOrDefault<bool>("allowAtRestart", false, keyType::LITERAL);
+    ins.allowAtRestart = insertionAllowedAtRestart(dict);
 
     ins.materialIndex = materialIndex(cfg, d, scope, "material", ins.material);
     if (!(cfg.materials[ins.materialIndex].density > 0))

@@ -8,6 +8,7 @@
 #include "Pstream.H"
 #include "IOdictionary.H"
 #include "dem/StateFile.hpp"
+#include "demPropertiesReader.H"
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -169,11 +170,8 @@ bool Foam::timeFolderCheck::insertionAllowedAtRestart(const Time& runTime)
             false
         )
     );
-    const dictionary* particles = demProperties.findDict("particles");
-    const dictionary* insertion =
-        particles ? particles->findDict("insertion") : nullptr;
-
-    return insertion && insertion->getOrDefault<bool>("allowAtRestart", false);
+    // the reader's own rule (one reader per input)
+    return demPropertiesReader::insertionAllowedAtRestart(demProperties);
 }
 
 
